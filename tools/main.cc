@@ -1,6 +1,7 @@
 // salient: plan cylinder landmarks for sonar EKF-SLAM. See README.md.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <opencv2/core.hpp>
 #include <iostream>
 
 #include "commands.h"
@@ -16,6 +17,10 @@ GlobalFlags& Globals() {
 
 int main(int argc, char** argv) {
   salient::InstallInterruptHandlers();
+  // salient parallelises over whole runs and seeds (batch -j, verify and
+  // survey -j). OpenCV's own TBB pool inside each raster call only spins on
+  // the other core: measured on `batch run -j 1`, 40 % more CPU, no less wall.
+  cv::setNumThreads(1);
   namespace cli = salient::cli;
   CLI::App app{"salient: sonar salient features, EKF-SLAM and cylinder placement planning"};
   app.set_version_flag("--version", std::string("salient ") + SALIENT_VERSION);
