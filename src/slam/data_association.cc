@@ -199,23 +199,43 @@ std::vector<int> Associate(const EkfSlam& ekf, LandmarkKind kind, const std::vec
   std::vector<int> out(m, kNewLandmark);
   std::vector<std::vector<Candidate>> cands(m);
   std::vector<double> min_d2(m, std::numeric_limits<double>::infinity());
+  std::vector<char> confirmed_gated(m, 0);
+  const Mat2 kZero = Mat2::Zero();
   for (int l = 0; l < ekf.num_landmarks(); ++l) {
     if (ekf.landmark(l).kind != kind) continue;
+    // Predicted observation and H P Hᵀ once per landmark (O(1): the robot
+    // and landmark blocks of P), then a 2×2 test per observation.
+    Candidate c;
+    Vec2 zp;
+    Mat2 S0;
+    if (!ekf.Predicted(l, kZero, &zp, &S0, &c.Hv, &c.Hl)) continue;
+    c.landmark = l;
     for (int i = 0; i < m; ++i) {
-      Candidate c;
-      Vec2 zp;
-      Mat2 S;
-      if (!ekf.Predicted(l, R[i], &zp, &S, &c.Hv, &c.Hl)) continue;
+      const Mat2 S = S0 + 0.5 * (R[i] + R[i].transpose());
+      const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
+      if (!(det > 0.0) || !(S(0, 0) > 0.0)) continue;
       c.nu = Vec2(z[i].x() - zp.x(), AngleDiff(z[i].y(), zp.y()));
-      const Eigen::LDLT<Mat2> ldlt(S);
-      c.d2 = c.nu.dot(ldlt.solve(c.nu));
+      // νᵀ S⁻¹ ν with the closed-form 2×2 inverse.
+      c.d2 = (S(1, 1) * c.nu.x() * c.nu.x() - (S(0, 1) + S(1, 0)) * c.nu.x() * c.nu.y() +
+              S(0, 0) * c.nu.y() * c.nu.y()) /
+             det;
       if (c.d2 < min_d2[i]) min_d2[i] = c.d2;
       if (c.d2 >= o.gate_chi2) continue;
       if (compatible && !compatible(i, l)) continue;
       c.obs = i;
-      c.landmark = l;
-      c.cost = c.d2 + (o.maximum_likelihood ? std::log(S.determinant()) : 0.0);
+      c.cost = c.d2 + (o.maximum_likelihood ? std::log(det) : 0.0);
+      if (ekf.landmark(l).confirmed) confirmed_gated[i] = 1;
       cands[i].push_back(c);
+    }
+  }
+  if (o.confirmed_first) {
+    for (int i = 0; i < m; ++i) {
+      if (!confirmed_gated[i]) continue;
+      auto& ci = cands[i];
+      ci.erase(
+          std::remove_if(ci.begin(), ci.end(),
+                         [&](const Candidate& c) { return !ekf.landmark(c.landmark).confirmed; }),
+          ci.end());
     }
   }
   for (int i = 0; i < m; ++i) {

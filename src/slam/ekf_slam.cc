@@ -230,21 +230,28 @@ UpdateResult EkfSlam::Update(const std::vector<PairedMeasurement>& all) {
   const Eigen::VectorXd Linv_nu = llt.matrixL().solve(nu);
   res.nis = Linv_nu.squaredNorm();
   auto Plow = P_.topLeftCorner(n, n);
+  // Both forms first solve X Lᵀ = W in place on the right (column-major, no
+  // transposed temporaries): X = W L⁻ᵀ, n·d² flops.
+  Eigen::MatrixXd& KV = scratch_;
+  KV.resize(n, 2 * d);
+  auto K = KV.leftCols(d);
+  K = W;
+  llt.matrixU().solveInPlace<Eigen::OnTheRight>(K);
   if (options_.covariance_update == CovarianceUpdate::kJoseph) {
-    // K = W S⁻¹; V = W − ½ K S; P ← P − K Vᵀ − V Kᵀ (= Joseph form, expanded).
-    const Eigen::MatrixXd K = llt.solve(W.transpose()).transpose();
+    // K = X L⁻¹ = W S⁻¹; V = W − ½ K S; P ← P − K Vᵀ − V Kᵀ (= Joseph form
+    // (I − KH) P (I − KH)ᵀ + K R Kᵀ, expanded; exact for the K computed).
+    llt.matrixL().solveInPlace<Eigen::OnTheRight>(K);
     x_.head(n).noalias() += K * nu;
-    Eigen::MatrixXd V = W;
-    V.noalias() -= 0.5 * K * S;
-    Eigen::MatrixXd KV(n, 2 * d), VK(n, 2 * d);
-    KV << K, V;
-    VK << V, K;
-    Plow.triangularView<Eigen::Lower>() -= KV * VK.transpose();
+    auto V = KV.rightCols(d);
+    V = W;
+    V.noalias() -= (0.5 * K) * S;
+    // Two triangular products of inner dimension d (no [V K] copy).
+    Plow.triangularView<Eigen::Lower>() -= K * V.transpose();
+    Plow.triangularView<Eigen::Lower>() -= V * K.transpose();
   } else {
     // V = W L⁻ᵀ; x += V L⁻¹ν; P ← P − V Vᵀ.
-    const Eigen::MatrixXd V = llt.matrixL().solve(W.transpose()).transpose();  // (L⁻¹ Wᵀ)ᵀ = W L⁻ᵀ
-    x_.head(n).noalias() += V * Linv_nu;
-    Plow.selfadjointView<Eigen::Lower>().rankUpdate(V, -1.0);
+    x_.head(n).noalias() += K * Linv_nu;
+    Plow.selfadjointView<Eigen::Lower>().rankUpdate(K, -1.0);
   }
   x_(2) = WrapAngle(x_(2));
   return res;

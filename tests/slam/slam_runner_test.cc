@@ -184,6 +184,33 @@ TEST(Associate, JcbbRejectsJointlyIncompatibleClutter) {
   EXPECT_EQ(jc[2], kDiscarded);
 }
 
+// A tentative landmark started next to a confirmed one (as by a range
+// outlier) gets no sightings the confirmed one explains, so it is never
+// confirmed into a duplicate; without a confirmed rival it is matched. The
+// tentative one is closer to z, so the old ML choice was the tentative one.
+TEST(Associate, ConfirmedLandmarksComeFirst) {
+  EkfSlam ekf({});
+  ekf.Reset({0, 0, 0});
+  const Mat2 R = Eigen::Vector2d(0.05 * 0.05, 0.0175 * 0.0175).asDiagonal();
+  ekf.AddPoint({2.0, 0.3}, 1e-4 * Mat2::Identity(), -1, 0);  // confirmed
+  const int t = ekf.AddPoint({2.1, 0.3}, R, -1, 1);          // tentative
+  ekf.SetConfirmed(t, false);
+  const std::vector<Vec2> z = {{2.07, 0.3}};
+  const std::vector<Mat2> Rs = {R};
+  AssociationOptions o;
+  for (AssociationMethod m : {AssociationMethod::kNearestNeighbour, AssociationMethod::kJcbb}) {
+    o.method = m;
+    o.confirmed_first = true;
+    EXPECT_EQ(Associate(ekf, LandmarkKind::kPoint, z, Rs, o)[0], 0);
+    o.confirmed_first = false;
+    EXPECT_EQ(Associate(ekf, LandmarkKind::kPoint, z, Rs, o)[0], t);
+  }
+  // An observation only the tentative landmark explains still confirms it.
+  o.confirmed_first = true;
+  o.method = AssociationMethod::kNearestNeighbour;
+  EXPECT_EQ(Associate(ekf, LandmarkKind::kPoint, {{2.2, 0.3}}, Rs, o)[0], t);
+}
+
 // The landmark path of exploration logs: a straight drive past two known
 // landmarks with exact `lm` records reproduces the truth exactly.
 TEST(SlamRunner, ExplorationLogLandmarkPathHandChecked) {

@@ -28,6 +28,12 @@ struct AssociationOptions {
   double new_landmark_chi2 = 23.03;
   // ML cost d² + ln det S (true) or plain d² (false) to rank candidates.
   bool maximum_likelihood = true;
+  // Tentative landmarks (LandmarkInfo::confirmed false) are candidates only
+  // for observations that no confirmed landmark gates. Otherwise a tentative
+  // landmark started by an outlier next to a confirmed one collects that
+  // landmark's sightings, is confirmed and both live on as a duplicate
+  // (large.txt, own association: a 5σ range outlier of id 39 at t = 1978).
+  bool confirmed_first = true;
   // Drop an observation when a second candidate is within this much d² of
   // the best (NN only; 0 disables).
   double ambiguity_margin_chi2 = 0.0;

@@ -159,6 +159,7 @@ class EkfSlam {
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;  // lower triangle authoritative
   std::vector<LandmarkInfo> landmarks_;
+  Eigen::MatrixXd scratch_;  // Update(): gain workspace, reused across calls
 };
 
 }  // namespace salient
