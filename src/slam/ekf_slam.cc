@@ -245,9 +245,13 @@ UpdateResult EkfSlam::Update(const std::vector<PairedMeasurement>& all) {
     auto V = KV.rightCols(d);
     V = W;
     V.noalias() -= (0.5 * K) * S;
-    // Two triangular products of inner dimension d (no [V K] copy).
-    Plow.triangularView<Eigen::Lower>() -= K * V.transpose();
-    Plow.triangularView<Eigen::Lower>() -= V * K.transpose();
+    // One triangular product of inner dimension 2d, [K V]·[V K]ᵀ (two of
+    // inner d would sweep P twice: 1.6× slower for a single measurement).
+    Eigen::MatrixXd& VK = scratch2_;
+    VK.resize(n, 2 * d);
+    VK.leftCols(d) = V;
+    VK.rightCols(d) = K;
+    Plow.triangularView<Eigen::Lower>() -= KV * VK.transpose();
   } else {
     // V = W L⁻ᵀ; x += V L⁻¹ν; P ← P − V Vᵀ.
     x_.head(n).noalias() += K * Linv_nu;

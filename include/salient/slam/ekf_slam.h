@@ -159,7 +159,8 @@ class EkfSlam {
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;  // lower triangle authoritative
   std::vector<LandmarkInfo> landmarks_;
-  Eigen::MatrixXd scratch_;  // Update(): gain workspace, reused across calls
+  // Update() workspaces ([K V] and [V K], n × 4m), reused across calls.
+  Eigen::MatrixXd scratch_, scratch2_;
 };
 
 }  // namespace salient
