@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 
 #include "salient/geometry/angles.h"
 #include "salient/geometry/shapes.h"
@@ -75,7 +76,6 @@ CircleCloud CirclingReference(const std::vector<Footprint>& fp, const CirclingOp
 }
 
 CirclingFast::CirclingFast(const CirclingOptions& options) : options_(options) {
-  assert(options_.grid_cell_m > 0.0);
   assert(options_.p_min_m > 0.0 && options_.p_max_m > options_.p_min_m);
 }
 
@@ -83,7 +83,6 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const CirclingOptions& o = options_;
   prepared_.clear();
   dirs_.clear();
-  prepared_of_input_.assign(fp.size(), -1);
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
   // recomputed only when the beam width changes (one sin/cos per footprint).
   double cached_beam = -1.0;
@@ -146,58 +145,14 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     p.box_min = lo - Vec2::Constant(kAabbMarginM);
     p.box_max = hi + Vec2::Constant(kAabbMarginM);
     p.index = idx;
-    prepared_of_input_[idx] = static_cast<int>(prepared_.size());
     prepared_.push_back(p);
   }
 }
 
-void CirclingFast::BuildGrid() {
-  const double h = options_.grid_cell_m;
-  if (prepared_.empty()) {
-    grid_w_ = grid_h_ = 0;
-    cell_begin_.assign(1, 0);
-    cell_items_.clear();
-    return;
-  }
-  Vec2 lo = prepared_.front().box_min, hi = prepared_.front().box_max;
-  for (const Prepared& p : prepared_) {
-    lo = lo.cwiseMin(p.box_min);
-    hi = hi.cwiseMax(p.box_max);
-  }
-  grid_origin_ = lo;
-  grid_w_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / h)));
-  grid_h_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / h)));
-  const int cells = grid_w_ * grid_h_;
-  auto cell_range = [&](const Prepared& p, int* c0, int* c1, int* r0, int* r1) {
-    *c0 = std::max(0, static_cast<int>(std::floor((p.box_min.x() - lo.x()) / h)));
-    *c1 = std::min(grid_w_ - 1, static_cast<int>(std::floor((p.box_max.x() - lo.x()) / h)));
-    *r0 = std::max(0, static_cast<int>(std::floor((p.box_min.y() - lo.y()) / h)));
-    *r1 = std::min(grid_h_ - 1, static_cast<int>(std::floor((p.box_max.y() - lo.y()) / h)));
-  };
-  // Counting sort into CSR; footprints are visited in input order, so each
-  // cell lists ascending input indices.
-  cell_begin_.assign(cells + 1, 0);
-  for (const Prepared& p : prepared_) {
-    int c0, c1, r0, r1;
-    cell_range(p, &c0, &c1, &r0, &r1);
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) ++cell_begin_[r * grid_w_ + c + 1];
-    }
-  }
-  for (int c = 0; c < cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
-  cell_items_.resize(cell_begin_[cells]);
-  stamp_.assign(cell_begin_.begin(), cell_begin_.end() - 1);  // write cursors
-  for (const Prepared& p : prepared_) {
-    int c0, c1, r0, r1;
-    cell_range(p, &c0, &c1, &r0, &r1);
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) cell_items_[stamp_[r * grid_w_ + c]++] = p.index;
-    }
-  }
-}
-
-void CirclingFast::ProcessPair(const Prepared& pi, const Prepared& pj) {
+void CirclingFast::ProcessPair(int a, int b, CircleCloud* out) {
   const CirclingOptions& o = options_;
+  const Prepared& pi = prepared_[a];
+  const Prepared& pj = prepared_[b];
   const double zi = pi.range_m;
   const double zj = pj.range_m;
   const Vec2 delta = pj.origin - pi.origin;
@@ -210,7 +165,6 @@ void CirclingFast::ProcessPair(const Prepared& pi, const Prepared& pj) {
   if (dz > 0.0 && dz * dz > d2) return;
   const double reach = zi + zj + 2.0 * o.p_max_m + 1e-6;
   if (d2 > reach * reach) return;
-  const double h = o.grid_cell_m;
   // Eq. (3) is R = (A − 2 z_i t)/(2 (t + B)) with t = Δ·u = d cos φ1,
   // A = z_i² − z_j² + d², B = z_j − z_i. R > 0 needs t + B > 0 (otherwise
   // the numerator is ≥ d² − (z_i − z_j)² ≥ 0 and R < 0), and then
@@ -221,6 +175,8 @@ void CirclingFast::ProcessPair(const Prepared& pi, const Prepared& pj) {
   const double t_hi = (A - 2.0 * o.p_min_m * B) * pi.inv_2_pmin + 1e-9;
   const double t_lo = std::max(-B, (A - 2.0 * o.p_max_m * B) * pi.inv_2_pmax) - 1e-9;
   if (!(t_lo < t_hi)) return;
+  const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
+  const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
   for (int s = 0; s < pi.num_segments; ++s) {
     const Vec2& u = dirs_[pi.dir_begin + s];
     const double t = delta.dot(u);
@@ -239,30 +195,38 @@ void CirclingFast::ProcessPair(const Prepared& pi, const Prepared& pj) {
     const Vec2 w = center - pj.origin;  // eq. (5): φ2 inside beam j
     const double wa = w.dot(pj.axis);
     if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
-    // Third footprints from the grid cell of the centre.
-    const int gc = static_cast<int>(std::floor((center.x() - grid_origin_.x()) / h));
-    const int gr = static_cast<int>(std::floor((center.y() - grid_origin_.y()) / h));
-    if (gc < 0 || gr < 0 || gc >= grid_w_ || gr >= grid_h_) continue;
-    const int cell = gr * grid_w_ + gc;
-    const int* first = cell_items_.data() + cell_begin_[cell];
-    const int* last = cell_items_.data() + cell_begin_[cell + 1];
-    const int* it = std::upper_bound(first, last, pj.index);
+    // Third footprints k > j: the centre lies in the sector boxes of i, j
+    // and k, so k overlaps both i and j (bit k of row_i & row_j). First the
+    // squared form of (i), without branches, then the exact tests.
+    int num_cand = 0;
+    const int w0 = (b + 1) >> 6;
+    for (int word = w0; word < words_; ++word) {
+      uint64_t bits = row_i[word] & row_j[word];
+      if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
+      while (bits != 0) {
+        const int k = (word << 6) + __builtin_ctzll(bits);
+        bits &= bits - 1;
+        const Prepared& pk = prepared_[k];
+        const Vec2 v = center - pk.origin;
+        // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
+        const double dist2 = v.squaredNorm();
+        const double lo = radius + pk.range_m - o.sigma_m;
+        const double hi = radius + pk.range_m + o.sigma_m;
+        third_[num_cand] = k;
+        num_cand += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+      }
+    }
     CircleHypothesis c;
-    c.confirm_begin = static_cast<int>(scratch_confirmers_.size());
-    for (; it != last; ++it) {
-      const Prepared& pk = prepared_[prepared_of_input_[*it]];
+    c.confirm_begin = static_cast<int>(out->confirmers.size());
+    for (int q = 0; q < num_cand; ++q) {
+      const Prepared& pk = prepared_[third_[q]];
       const Vec2 v = center - pk.origin;
-      // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
-      const double dist2 = v.squaredNorm();
-      const double lo = radius + pk.range_m - o.sigma_m;
-      const double hi = radius + pk.range_m + o.sigma_m;
-      if (!(dist2 < hi * hi) || (lo > 0.0 && !(dist2 > lo * lo))) continue;
-      const double dist = std::sqrt(dist2);
+      const double dist = std::sqrt(v.squaredNorm());
       if (!(std::abs(dist - radius - pk.range_m) < o.sigma_m)) continue;
       if (v.dot(pk.axis) < dist * pk.cos_half) continue;
       if ((pk.origin - pi.origin).squaredNorm() < minb2) continue;
       if ((pk.origin - pj.origin).squaredNorm() < minb2) continue;
-      scratch_confirmers_.push_back(*it);
+      out->confirmers.push_back(pk.index);
       ++c.support;
     }
     if (c.support == 0) continue;
@@ -271,62 +235,91 @@ void CirclingFast::ProcessPair(const Prepared& pi, const Prepared& pj) {
     c.first = pi.index;
     c.second = pj.index;
     c.segment = s;
-    scratch_circles_.push_back(c);
+    out->circles.push_back(c);
   }
+}
+
+bool CirclingFast::PairMayHaveCircle(int a, int b) const {
+  // The early tests of ProcessPair, branch-free: the same comparisons in the
+  // same arithmetic, so a pair rejected here would return nothing there.
+  const CirclingOptions& o = options_;
+  const Prepared& pi = prepared_[a];
+  const Prepared& pj = prepared_[b];
+  const double zi = pi.range_m;
+  const double zj = pj.range_m;
+  const Vec2 delta = pj.origin - pi.origin;
+  const double d2 = delta.squaredNorm();
+  const double minb2 = o.min_baseline_m * o.min_baseline_m;
+  const double dz = std::abs(zi - zj) - 1e-6;
+  const double reach = zi + zj + 2.0 * o.p_max_m + 1e-6;
+  const double A = zi * zi - zj * zj + d2;
+  const double B = zj - zi;
+  const double t_hi = (A - 2.0 * o.p_min_m * B) * pi.inv_2_pmin + 1e-9;
+  const double t_lo = std::max(-B, (A - 2.0 * o.p_max_m * B) * pi.inv_2_pmax) - 1e-9;
+  bool any = false;
+  for (int s = 0; s < pi.num_segments; ++s) {
+    const double t = delta.dot(dirs_[pi.dir_begin + s]);
+    any |= (t > t_lo) & (t < t_hi);
+  }
+  return any & !(d2 < minb2) & !((dz > 0.0) & (dz * dz > d2)) & !(d2 > reach * reach);
 }
 
 CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   Prepare(fp);
-  BuildGrid();
-  scratch_circles_.clear();
-  scratch_confirmers_.clear();
+  const int np = static_cast<int>(prepared_.size());
+  words_ = (np + 63) / 64;
+  third_.resize(np);
+  adjacency_.assign(static_cast<size_t>(np) * words_, 0);
+  candidates_.assign(static_cast<size_t>(np) * words_, 0);
   // Sweep and prune over the centre-region boxes: two footprints can only
   // share a circle centre where their boxes overlap.
-  const int np = static_cast<int>(prepared_.size());
-  order_.resize(np);
-  for (int a = 0; a < np; ++a) order_[a] = a;
-  std::sort(order_.begin(), order_.end(),
-            [&](int a, int b) { return prepared_[a].box_min.x() < prepared_[b].box_min.x(); });
   sweep_.resize(np);
   for (int p = 0; p < np; ++p) {
-    const Prepared& P = prepared_[order_[p]];
-    sweep_[p] = {P.box_min.x(), P.box_max.x(), P.box_min.y(), P.box_max.y(), order_[p]};
+    const Prepared& P = prepared_[p];
+    sweep_[p] = {P.box_min.x(), P.box_max.x(), P.box_min.y(), P.box_max.y(), p};
   }
+  std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& x, const SweepBox& y) {
+    return x.min_x < y.min_x || (x.min_x == y.min_x && x.id < y.id);
+  });
+  size_t count = 0;
   for (int p = 0; p < np; ++p) {
-    const SweepBox& a = sweep_[p];
+    const SweepBox& sa = sweep_[p];
+    if (pairs_.size() < count + np) pairs_.resize(count + 2 * np);
     for (int q = p + 1; q < np; ++q) {
-      const SweepBox& b = sweep_[q];
-      if (b.min_x > a.max_x) break;
-      if (b.min_y > a.max_y || a.min_y > b.max_y) continue;
-      if (a.id < b.id) {
-        ProcessPair(prepared_[a.id], prepared_[b.id]);
-      } else {
-        ProcessPair(prepared_[b.id], prepared_[a.id]);
+      const SweepBox& sb = sweep_[q];
+      if (sb.min_x > sa.max_x) break;
+      const bool hit = !(sb.min_y > sa.max_y) & !(sa.min_y > sb.max_y);
+      pairs_[count] = {std::min(sa.id, sb.id), std::max(sa.id, sb.id)};
+      count += hit;
+    }
+  }
+  // Overlaps (i < j) go to the upper triangle of the adjacency bit matrix;
+  // pairs that pass ProcessPair's early tests also to the candidate matrix.
+  for (size_t e = 0; e < count; ++e) {
+    const int a = pairs_[e].first, b = pairs_[e].second;
+    const size_t word = static_cast<size_t>(a) * words_ + (b >> 6);
+    const uint64_t bit = uint64_t{1} << (b & 63);
+    adjacency_[word] |= bit;
+    candidates_[word] |= PairMayHaveCircle(a, b) ? bit : 0;
+  }
+  // Pairs (i < j) in input order, segments ascending: circles come out in
+  // the reference order (first, second, segment) and confirmers ascending.
+  CircleCloud out;
+  out.circles.reserve(last_circles_);
+  out.confirmers.reserve(last_confirmers_);
+  for (int a = 0; a < np; ++a) {
+    const uint64_t* row = candidates_.data() + static_cast<size_t>(a) * words_;
+    for (int word = (a + 1) >> 6; word < words_; ++word) {
+      uint64_t bits = row[word];
+      while (bits != 0) {
+        const int b = (word << 6) + __builtin_ctzll(bits);
+        bits &= bits - 1;
+        ProcessPair(a, b, &out);
       }
     }
   }
-  // Reference order: (first, second, segment).
-  const int nc = static_cast<int>(scratch_circles_.size());
-  order_.resize(nc);
-  for (int c = 0; c < nc; ++c) order_[c] = c;
-  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-    const CircleHypothesis& x = scratch_circles_[a];
-    const CircleHypothesis& y = scratch_circles_[b];
-    if (x.first != y.first) return x.first < y.first;
-    if (x.second != y.second) return x.second < y.second;
-    return x.segment < y.segment;
-  });
-  CircleCloud out;
-  out.circles.reserve(nc);
-  out.confirmers.reserve(scratch_confirmers_.size());
-  for (int c : order_) {
-    CircleHypothesis h = scratch_circles_[c];
-    const int begin = h.confirm_begin;
-    h.confirm_begin = static_cast<int>(out.confirmers.size());
-    out.confirmers.insert(out.confirmers.end(), scratch_confirmers_.begin() + begin,
-                          scratch_confirmers_.begin() + begin + h.support);
-    out.circles.push_back(h);
-  }
+  last_circles_ = out.circles.size();
+  last_confirmers_ = out.confirmers.size();
   return out;
 }
 

@@ -21,13 +21,19 @@
 // Two implementations with identical output (same circles, same order):
 // CirclingReference is the literal loop (the test oracle); CirclingFast bounds,
 // per footprint, the annular sector that holds every circle centre it can
-// take part in (radii z + p_min − σ … z + p_max + σ inside the beam), pairs
-// only footprints whose sector boxes overlap (sweep and prune), rotates the
-// beam axis to the φ1 segments instead of calling sin/cos, and takes third
-// footprints from a uniform grid of those boxes at the candidate centre.
+// take part in (radii z + p_min − σ … z + p_max + σ inside the beam), finds
+// the footprints whose sector boxes overlap by sweep and prune into an
+// upper-triangular bit matrix (np²/8 bytes), rejects most overlapping pairs
+// with a branch-free form of eq. (3)'s radius window on the φ1 segments
+// (rotated beam axes, no sin/cos), visits the surviving pairs (i < j) in
+// input order (so circles come out in the reference order without sorting)
+// and takes third footprints k > j from the bits shared by rows i and j
+// (the centre lies in all three boxes).
 #ifndef SALIENT_FEATURES_CIRCLING_H_
 #define SALIENT_FEATURES_CIRCLING_H_
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "salient/features/fpa.h"
@@ -42,8 +48,6 @@ struct CirclingOptions {
   double p_max_m = 0.3;
   double sigma_m = 0.02;         // tangency gap σ of the third footprint, (i)
   double min_baseline_m = 0.03;  // footprints of a triple at least this far apart
-  // Cell side of CirclingFast's third-footprint grid (no effect on results).
-  double grid_cell_m = 0.25;
 };
 
 // One registered circle. Indices refer to the input footprint vector.
@@ -100,29 +104,29 @@ class CirclingFast {
     int index;      // into the input vector
   };
   void Prepare(const std::vector<Footprint>& footprints);
-  void BuildGrid();
-  // Circles of the ordered pair (i = pi, j = pj), appended to the scratch.
-  void ProcessPair(const Prepared& pi, const Prepared& pj);
+  // Circles of the ordered pair (i = prepared a, j = prepared b, a < b),
+  // appended to `out`.
+  void ProcessPair(int a, int b, CircleCloud* out);
+  // False when ProcessPair(a, b) certainly registers no circle.
+  bool PairMayHaveCircle(int a, int b) const;
 
   CirclingOptions options_;
-  std::vector<Prepared> prepared_;
-  std::vector<Vec2> dirs_;  // segment directions φ1 (unit vectors)
-  // Third-footprint grid (CSR): cell -> ascending input indices of the
-  // footprints whose box overlaps the cell.
-  Vec2 grid_origin_ = Vec2::Zero();
-  int grid_w_ = 0, grid_h_ = 0;
-  std::vector<int> cell_begin_;
-  std::vector<int> cell_items_;
+  std::vector<Prepared> prepared_;  // in input order
+  std::vector<Vec2> dirs_;          // segment directions φ1 (unit vectors)
+  // Symmetric overlap matrix of the prepared footprints' boxes, one row of
+  // words_ 64-bit words per footprint (np²/8 bytes).
+  int words_ = 0;
+  std::vector<uint64_t> adjacency_;
+  std::vector<uint64_t> candidates_;  // pairs passing PairMayHaveCircle
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<int> third_;  // third-footprint candidates of one circle
   struct SweepBox {
     double min_x, max_x, min_y, max_y;
     int id;  // prepared index
   };
-  std::vector<int> order_;  // sweep order, then circle order
   std::vector<SweepBox> sweep_;
-  std::vector<CircleHypothesis> scratch_circles_;
-  std::vector<int> scratch_confirmers_;
-  std::vector<int> stamp_;
-  std::vector<int> prepared_of_input_;
+  size_t last_circles_ = 0;  // output sizes of the previous call (reserve)
+  size_t last_confirmers_ = 0;
 };
 
 }  // namespace salient
