@@ -172,6 +172,19 @@ bool ExplainedByLine(const std::vector<Footprint>& fp, const std::vector<int>& i
   return false;
 }
 
+// Number of distinct sensor places among `ids`: a reading counts when its
+// origin is at least `separation_m` from every place counted before it.
+int DistinctPlaces(const std::vector<Footprint>& fp, const std::vector<int>& ids,
+                   double separation_m) {
+  std::vector<Vec2> places;
+  for (int k : ids) {
+    bool distinct = true;
+    for (const Vec2& p : places) distinct = distinct && (fp[k].origin - p).norm() >= separation_m;
+    if (distinct) places.push_back(fp[k].origin);
+  }
+  return static_cast<int>(places.size());
+}
+
 }  // namespace
 
 std::optional<RefinedPoint> RefineGroup(const SalientGroup& group, const std::vector<Footprint>& fp,
@@ -235,6 +248,9 @@ std::optional<RefinedPoint> RefineGroup(const SalientGroup& group, const std::ve
   }
   if (o.reject_planar && ExplainedByLine(fp, best->ids, o, best->chi2 + o.planar_chi2_margin,
                                          o.planar_allowed_missing)) {
+    return std::nullopt;
+  }
+  if (DistinctPlaces(fp, best->ids, o.min_place_separation_m) < o.min_inlier_places) {
     return std::nullopt;
   }
   const Vec2 c = best->c;

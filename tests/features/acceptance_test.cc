@@ -115,13 +115,11 @@ TEST(AcceptanceTest, HomeRunPrecisionRecallAndLines) {
       std::printf("mid-wall feature at %.2f %.2f\n", p.x(), p.y());
     }
   }
-  // The spec asks for none. One remains on the seed-1 run, at (3.48, 5.58):
-  // its readings come from two faces (the hall wall y ≈ 5.59 seen from the
-  // north and the dresser's west face x ≈ 3.45 seen from the east) whose
-  // meeting point fits both, and looks like a door jamb (a real convex
-  // corner). Known open point of the features issue; this guards against
-  // regressions until it is fixed.
-  EXPECT_LE(mid_wall, 1);
+  // The spec asks for none. (The seed-1 run used to emit one at (3.48, 5.58):
+  // a group of hall-wall echoes seen from the south plus dresser-corner echoes
+  // seen from the west, whose six refinement inliers came from only four
+  // sensor places; RefineOptions::min_inlier_places now rejects it.)
+  EXPECT_EQ(mid_wall, 0);
   const LineScore ls = ScoreLines(f.lines, scene.segments(), DegToRad(15), 0.3);
   std::printf("lines: %d, matched %d, median angle error %.2f deg, median offset %.3f m\n",
               ls.num_lines, ls.matched, RadToDeg(ls.median_angle_error_rad), ls.median_offset_m);

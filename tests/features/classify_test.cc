@@ -127,5 +127,27 @@ TEST(ClassifyTest, RefinementRejectsOutliersAndFailsOnTooFewReadings) {
   EXPECT_FALSE(RefineGroup(g, fp, o).has_value());
 }
 
+// Readings repeated at one place are one piece of evidence: eight exact
+// readings of a point from four places (two each, 1 cm apart) are not
+// enough for min_inlier_places = 6; from eight places they are.
+TEST(ClassifyTest, RefinementCountsDistinctSensorPlaces) {
+  const Vec2 target(0.0, 3.0);
+  RefineOptions o;
+  o.reject_planar = false;
+  for (const double spread : {0.01, 0.2}) {
+    std::vector<Footprint> fp;
+    SalientGroup g;
+    for (int k = 0; k < 8; ++k) {
+      const double x = -0.8 + 0.4 * (k / 2) + (k % 2) * spread;
+      fp.push_back(Seeing({x, 0.0}, target, 0.0, nullptr));
+      g.readings.push_back(k);
+    }
+    g.centroid = target;
+    g.seed_radius_m = 0.1;
+    const auto r = RefineGroup(g, fp, o);
+    EXPECT_EQ(r.has_value(), spread > o.min_place_separation_m) << "spread " << spread;
+  }
+}
+
 }  // namespace
 }  // namespace salient

@@ -78,6 +78,12 @@ struct RefineOptions {
   double max_radius_m = 0.3;  // p_max
   double outlier_sigmas = 3.0;
   int min_inliers = 6;
+  // ... taken from at least this many distinct sensor places (origins at
+  // least min_place_separation_m apart): readings repeated at one place (two
+  // scans of a robot standing still, or two sonars of the ring passing the
+  // same spot) carry no parallax and are one piece of evidence, not two.
+  int min_inlier_places = 6;
+  double min_place_separation_m = 0.03;  // circling's min_baseline_m
   double sigma_floor_m = 0.03;
 };
 
@@ -89,7 +95,7 @@ struct RefinedPoint {
 };
 
 // Returns the refined point of `group`, or nothing when fewer than
-// min_inliers readings agree.
+// min_inliers readings (from fewer than min_inlier_places places) agree.
 std::optional<RefinedPoint> RefineGroup(const SalientGroup& group,
                                         const std::vector<Footprint>& footprints,
                                         const RefineOptions& options);
