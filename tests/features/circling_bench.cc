@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "salient/features/circling.h"
+#include "salient/features/line_extractor.h"
 #include "salient/features/log_replay.h"
 #include "salient/sim/simulator.h"
 #include "salient/world/plan_io.h"
@@ -76,6 +77,22 @@ void BM_CirclingFast(benchmark::State& state) {
   state.counters["circles"] = benchmark::Counter(circles, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_CirclingFast)->Unit(benchmark::kMicrosecond)->Iterations(1600);
+
+// Arc-Hough line extraction on the same windows, all readings usable.
+void BM_ExtractLines(benchmark::State& state) {
+  const auto& windows = Windows();
+  const LineExtractorOptions o;
+  size_t w = 0, lines = 0;
+  for (auto _ : state) {
+    const std::vector<bool> usable(windows[w].size(), true);
+    const std::vector<LineFit> l = ExtractLines(windows[w], usable, o);
+    lines += l.size();
+    benchmark::DoNotOptimize(l.data());
+    w = (w + 1) % windows.size();
+  }
+  state.counters["lines"] = benchmark::Counter(lines, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_ExtractLines)->Unit(benchmark::kMicrosecond)->Iterations(320);
 
 }  // namespace
 }  // namespace salient
