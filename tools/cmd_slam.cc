@@ -36,7 +36,9 @@ struct SlamArgs {
   double gate_chi2 = 0.0;            // 0 = default
   int confirm_hits = 0;              // 0 = default
   double odom_variance_per_m = 0.0;  // 0 = default
-  double obs_cov_scale = 1.0;
+  // The library default, so `salient slam` runs the filter exactly as
+  // survey, verify and batch do.
+  double obs_cov_scale = SlamRunnerOptions{}.observation_covariance_scale;
   bool no_lines = false;
 };
 
@@ -213,7 +215,9 @@ void AddSlamCommand(CLI::App& app) {
   cmd->add_option("--odom-variance", args->odom_variance_per_m,
                   "Wheel travel variance per metre (m²/m, default 3e-6)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--obs-cov-scale", args->obs_cov_scale, "Multiplies observation covariances")
+  cmd->add_option("--obs-cov-scale", args->obs_cov_scale,
+                  "Multiplies sonar feature covariances (lm/rb records keep their header σ)")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-lines", args->no_lines, "Point features only (sonar path)");
   cmd->callback([args]() { RunSlam(*args); });
