@@ -4,6 +4,11 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "salient/geometry/angles.h"
 #include "salient/geometry/shapes.h"
@@ -17,6 +22,11 @@ constexpr double kBeamTolRad = 1e-9;
 // Margins of CirclingFast's centre-region boxes (rounding of the centre).
 constexpr double kAabbMarginRad = 1e-6;
 constexpr double kAabbMarginM = 1e-6;
+
+// Float conversions moved outwards by far more than the conversion's
+// rounding (≤ 2^-24 |x|): the float boxes contain the double ones.
+float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::abs(x))); }
+float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
 
 bool InRange(const Footprint& f, const CirclingOptions& o) {
   return f.range_m > o.r_min_m && f.range_m < o.r_max_m;
@@ -86,7 +96,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
   // recomputed only when the beam width changes (one sin/cos per footprint).
   double cached_beam = -1.0;
-  std::vector<Vec2> seg_rot;
+  std::vector<Vec2>& seg_rot = seg_rot_;
+  seg_rot.clear();
   Vec2 edge_rot = Vec2::Zero();
   double cos_half = 1.0;
   const double inner_pad = o.p_min_m - o.sigma_m;
@@ -147,6 +158,111 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     p.index = idx;
     prepared_.push_back(p);
   }
+  // Float SoA copies, padded with boxes that overlap nothing.
+  const int np = static_cast<int>(prepared_.size());
+  const size_t padded = static_cast<size_t>((np + 3) & ~3);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (std::vector<float>* v : {&box_min_x_, &box_min_y_}) v->assign(padded, inf);
+  for (std::vector<float>* v : {&box_max_x_, &box_max_y_}) v->assign(padded, -inf);
+  for (std::vector<float>* v : {&ox_, &oy_, &z_, &zz_}) v->assign(padded, 0.0f);
+  const Vec2 ref = np > 0 ? prepared_[0].origin : Vec2::Zero();
+  for (int a = 0; a < np; ++a) {
+    const Prepared& p = prepared_[a];
+    box_min_x_[a] = FloatDown(p.box_min.x() - ref.x());
+    box_min_y_[a] = FloatDown(p.box_min.y() - ref.y());
+    box_max_x_[a] = FloatUp(p.box_max.x() - ref.x());
+    box_max_y_[a] = FloatUp(p.box_max.y() - ref.y());
+    ox_[a] = static_cast<float>(p.origin.x() - ref.x());
+    oy_[a] = static_cast<float>(p.origin.y() - ref.y());
+    z_[a] = static_cast<float>(p.range_m);
+    zz_[a] = static_cast<float>(p.range_m * p.range_m);
+  }
+  dir_x_.resize(dirs_.size());
+  dir_y_.resize(dirs_.size());
+  for (size_t d = 0; d < dirs_.size(); ++d) {
+    dir_x_[d] = static_cast<float>(dirs_[d].x());
+    dir_y_[d] = static_cast<float>(dirs_[d].y());
+  }
+}
+
+void CirclingFast::FillRow(int a) {
+  const int np = static_cast<int>(prepared_.size());
+  uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
+  uint64_t* cand = candidates_.data() + static_cast<size_t>(a) * words_;
+#if defined(__SSE2__)
+  // Four footprints b at a time: box overlap, then (where some box overlaps)
+  // PairMayHaveCircle's tests in float, each widened by a margin far above
+  // the float rounding (relative 1e-7 of values ≤ (2 r_max + 2 p_max)²), so
+  // that a pair the exact tests accept is never dropped. ProcessPair repeats
+  // the exact tests.
+  const CirclingOptions& o = options_;
+  const Prepared& pa = prepared_[a];
+  const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
+  const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
+  const float tol_t = static_cast<float>(1e-4 + 4e-6 * span * span * (1.0 + inv_max));
+  const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
+  const __m128 min_x = _mm_set1_ps(box_min_x_[a]), max_x = _mm_set1_ps(box_max_x_[a]);
+  const __m128 min_y = _mm_set1_ps(box_min_y_[a]), max_y = _mm_set1_ps(box_max_y_[a]);
+  const __m128 ox = _mm_set1_ps(ox_[a]), oy = _mm_set1_ps(oy_[a]);
+  const __m128 zi = _mm_set1_ps(z_[a]), zzi = _mm_set1_ps(zz_[a]);
+  const __m128 inv_pmin = _mm_set1_ps(static_cast<float>(pa.inv_2_pmin));
+  const __m128 inv_pmax = _mm_set1_ps(static_cast<float>(pa.inv_2_pmax));
+  const __m128 two_pmin = _mm_set1_ps(static_cast<float>(2.0 * o.p_min_m));
+  const __m128 two_pmax = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m));
+  const __m128 minb2 = _mm_set1_ps(static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
+                                                      std::max(0.0, o.min_baseline_m - tol_m)));
+  const __m128 reach0 = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m + tol_m));
+  const __m128 tol_m4 = _mm_set1_ps(tol_m), tol_t4 = _mm_set1_ps(tol_t);
+  const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 zero = _mm_setzero_ps();
+  for (int b0 = (a + 1) & ~3; b0 < np; b0 += 4) {
+    const __m128 hit = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_x_[b0]), max_x),
+                                             _mm_cmple_ps(min_x, _mm_loadu_ps(&box_max_x_[b0]))),
+                                  _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_y_[b0]), max_y),
+                                             _mm_cmple_ps(min_y, _mm_loadu_ps(&box_max_y_[b0]))));
+    int m = _mm_movemask_ps(hit);
+    if (b0 <= a) m &= ~0u << (a + 1 - b0);
+    if (m == 0) continue;
+    const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&ox_[b0]), ox);
+    const __m128 dy = _mm_sub_ps(_mm_loadu_ps(&oy_[b0]), oy);
+    const __m128 zj = _mm_loadu_ps(&z_[b0]);
+    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, _mm_loadu_ps(&zz_[b0])), d2);
+    const __m128 B = _mm_sub_ps(zj, zi);
+    const __m128 t_hi =
+        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+    const __m128 t_lo =
+        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                   tol_t4);
+    __m128 any = zero;
+    for (int s = 0; s < pa.num_segments; ++s) {
+      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
+                                  _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
+      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+    }
+    // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
+    const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
+    const __m128 bad_dz = _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
+    const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
+    const __m128 ok = _mm_andnot_ps(
+        _mm_or_ps(bad_dz,
+                  _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
+        any);
+    const int shift = b0 & 63;
+    adj[b0 >> 6] |= static_cast<uint64_t>(m) << shift;
+    cand[b0 >> 6] |= static_cast<uint64_t>(m & _mm_movemask_ps(ok)) << shift;
+  }
+#else
+  for (int b = a + 1; b < np; ++b) {
+    const bool hit = !(box_min_x_[b] > box_max_x_[a]) & !(box_min_x_[a] > box_max_x_[b]) &
+                     !(box_min_y_[b] > box_max_y_[a]) & !(box_min_y_[a] > box_max_y_[b]);
+    if (!hit) continue;
+    const uint64_t bit = uint64_t{1} << (b & 63);
+    adj[b >> 6] |= bit;
+    if (PairMayHaveCircle(a, b)) cand[b >> 6] |= bit;
+  }
+#endif
 }
 
 void CirclingFast::ProcessPair(int a, int b, CircleCloud* out) {
@@ -271,37 +387,9 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   third_.resize(np);
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   candidates_.assign(static_cast<size_t>(np) * words_, 0);
-  // Sweep and prune over the centre-region boxes: two footprints can only
-  // share a circle centre where their boxes overlap.
-  sweep_.resize(np);
-  for (int p = 0; p < np; ++p) {
-    const Prepared& P = prepared_[p];
-    sweep_[p] = {P.box_min.x(), P.box_max.x(), P.box_min.y(), P.box_max.y(), p};
-  }
-  std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& x, const SweepBox& y) {
-    return x.min_x < y.min_x || (x.min_x == y.min_x && x.id < y.id);
-  });
-  size_t count = 0;
-  for (int p = 0; p < np; ++p) {
-    const SweepBox& sa = sweep_[p];
-    if (pairs_.size() < count + np) pairs_.resize(count + 2 * np);
-    for (int q = p + 1; q < np; ++q) {
-      const SweepBox& sb = sweep_[q];
-      if (sb.min_x > sa.max_x) break;
-      const bool hit = !(sb.min_y > sa.max_y) & !(sa.min_y > sb.max_y);
-      pairs_[count] = {std::min(sa.id, sb.id), std::max(sa.id, sb.id)};
-      count += hit;
-    }
-  }
-  // Overlaps (i < j) go to the upper triangle of the adjacency bit matrix;
-  // pairs that pass ProcessPair's early tests also to the candidate matrix.
-  for (size_t e = 0; e < count; ++e) {
-    const int a = pairs_[e].first, b = pairs_[e].second;
-    const size_t word = static_cast<size_t>(a) * words_ + (b >> 6);
-    const uint64_t bit = uint64_t{1} << (b & 63);
-    adjacency_[word] |= bit;
-    candidates_[word] |= PairMayHaveCircle(a, b) ? bit : 0;
-  }
+  // Two footprints can only share a circle centre where their boxes
+  // overlap.
+  for (int a = 0; a < np; ++a) FillRow(a);
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;

@@ -21,11 +21,12 @@
 // Two implementations with identical output (same circles, same order):
 // CirclingReference is the literal loop (the test oracle); CirclingFast bounds,
 // per footprint, the annular sector that holds every circle centre it can
-// take part in (radii z + p_min − σ … z + p_max + σ inside the beam), finds
-// the footprints whose sector boxes overlap by sweep and prune into an
-// upper-triangular bit matrix (np²/8 bytes), rejects most overlapping pairs
-// with a branch-free form of eq. (3)'s radius window on the φ1 segments
-// (rotated beam axes, no sin/cos), visits the surviving pairs (i < j) in
+// take part in (radii z + p_min − σ … z + p_max + σ inside the beam), tests
+// every pair's boxes for overlap four at a time in float (boxes rounded
+// outwards) into an upper-triangular bit matrix (np²/8 bytes), rejects most
+// overlapping pairs with a vectorised float form (conservative margins) of
+// eq. (3)'s radius window on the φ1 segments (rotated beam axes, no sin/cos;
+// ProcessPair repeats the exact double tests), visits the surviving pairs (i < j) in
 // input order (so circles come out in the reference order without sorting)
 // and takes third footprints k > j from the bits shared by rows i and j
 // (the centre lies in all three boxes).
@@ -109,23 +110,27 @@ class CirclingFast {
   void ProcessPair(int a, int b, CircleCloud* out);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
+  // Fills row a of adjacency_ and candidates_ (bits b > a).
+  void FillRow(int a);
 
   CirclingOptions options_;
   std::vector<Prepared> prepared_;  // in input order
   std::vector<Vec2> dirs_;          // segment directions φ1 (unit vectors)
-  // Symmetric overlap matrix of the prepared footprints' boxes, one row of
-  // words_ 64-bit words per footprint (np²/8 bytes).
+  // Upper-triangular overlap matrix of the prepared footprints' boxes (bit
+  // b of row a set for overlapping b > a), one row of words_ 64-bit words
+  // per footprint (np²/8 bytes).
   int words_ = 0;
   std::vector<uint64_t> adjacency_;
   std::vector<uint64_t> candidates_;  // pairs passing PairMayHaveCircle
-  std::vector<std::pair<int, int>> pairs_;
-  std::vector<int> third_;  // third-footprint candidates of one circle
-  struct SweepBox {
-    double min_x, max_x, min_y, max_y;
-    int id;  // prepared index
-  };
-  std::vector<SweepBox> sweep_;
-  size_t last_circles_ = 0;  // output sizes of the previous call (reserve)
+  std::vector<int> third_;            // third-footprint candidates of one circle
+  // Float copies (SoA, padded to a multiple of 4) for the vectorised pair
+  // filters: boxes rounded outwards, origins relative to the first prepared
+  // footprint. They only reject pairs the exact tests would reject.
+  std::vector<float> box_min_x_, box_max_x_, box_min_y_, box_max_y_;
+  std::vector<float> ox_, oy_, z_, zz_;
+  std::vector<float> dir_x_, dir_y_;  // dirs_ as floats
+  std::vector<Vec2> seg_rot_;         // Prepare's rotations (reused)
+  size_t last_circles_ = 0;           // output sizes of the previous call (reserve)
   size_t last_confirmers_ = 0;
 };
 
