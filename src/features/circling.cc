@@ -215,6 +215,15 @@ void CirclingFast::FillRow(int a) {
   const __m128 tol_m4 = _mm_set1_ps(tol_m), tol_t4 = _mm_set1_ps(tol_t);
   const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
   const __m128 zero = _mm_setzero_ps();
+  // The first four segment directions in registers (fewer segments repeat
+  // segment 0, which changes nothing in the OR below).
+  __m128 ux[4], uy[4];
+  for (int s = 0; s < 4; ++s) {
+    const int d = pa.dir_begin + (s < pa.num_segments ? s : 0);
+    const float nan = std::numeric_limits<float>::quiet_NaN();  // no segment: no pair
+    ux[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_x_[d] : nan);
+    uy[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_y_[d] : nan);
+  }
   for (int b0 = (a + 1) & ~3; b0 < np; b0 += 4) {
     const __m128 hit = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_x_[b0]), max_x),
                                              _mm_cmple_ps(min_x, _mm_loadu_ps(&box_max_x_[b0]))),
@@ -222,36 +231,51 @@ void CirclingFast::FillRow(int a) {
                                              _mm_cmple_ps(min_y, _mm_loadu_ps(&box_max_y_[b0]))));
     int m = _mm_movemask_ps(hit);
     if (b0 <= a) m &= ~0u << (a + 1 - b0);
-    if (m == 0) continue;
-    const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&ox_[b0]), ox);
-    const __m128 dy = _mm_sub_ps(_mm_loadu_ps(&oy_[b0]), oy);
-    const __m128 zj = _mm_loadu_ps(&z_[b0]);
-    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, _mm_loadu_ps(&zz_[b0])), d2);
-    const __m128 B = _mm_sub_ps(zj, zi);
-    const __m128 t_hi =
-        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
-    const __m128 t_lo =
-        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
-                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
-                   tol_t4);
-    __m128 any = zero;
-    for (int s = 0; s < pa.num_segments; ++s) {
-      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
-                                  _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
-      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+    adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
+  }
+  // Then the pre-test on the blocks of four with some overlap (nonzero
+  // nibbles of the row).
+  for (int word = (a + 1) >> 6; word < words_; ++word) {
+    const uint64_t w = adj[word];
+    uint64_t nz = (w | (w >> 1) | (w >> 2) | (w >> 3)) & 0x1111111111111111ull;
+    while (nz != 0) {
+      const int shift = __builtin_ctzll(nz);
+      nz &= nz - 1;
+      const int b0 = (word << 6) + shift;
+      const int m = static_cast<int>((w >> shift) & 15);
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&ox_[b0]), ox);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(&oy_[b0]), oy);
+      const __m128 zj = _mm_loadu_ps(&z_[b0]);
+      const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+      const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, _mm_loadu_ps(&zz_[b0])), d2);
+      const __m128 B = _mm_sub_ps(zj, zi);
+      const __m128 t_hi =
+          _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+      const __m128 t_lo =
+          _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                                _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                     tol_t4);
+      __m128 any = zero;
+      for (int s = 0; s < 4; ++s) {
+        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
+        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+      }
+      for (int s = 4; s < pa.num_segments; ++s) {
+        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
+                                    _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
+        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+      }
+      // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
+      const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
+      const __m128 bad_dz =
+          _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
+      const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
+      const __m128 ok = _mm_andnot_ps(
+          _mm_or_ps(bad_dz,
+                    _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
+          any);
+      cand[word] |= static_cast<uint64_t>(m & _mm_movemask_ps(ok)) << shift;
     }
-    // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
-    const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
-    const __m128 bad_dz = _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
-    const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
-    const __m128 ok = _mm_andnot_ps(
-        _mm_or_ps(bad_dz,
-                  _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
-        any);
-    const int shift = b0 & 63;
-    adj[b0 >> 6] |= static_cast<uint64_t>(m) << shift;
-    cand[b0 >> 6] |= static_cast<uint64_t>(m & _mm_movemask_ps(ok)) << shift;
   }
 #else
   for (int b = a + 1; b < np; ++b) {
@@ -293,65 +317,74 @@ void CirclingFast::ProcessPair(int a, int b, CircleCloud* out) {
   if (!(t_lo < t_hi)) return;
   const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
   const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
-  for (int s = 0; s < pi.num_segments; ++s) {
-    const Vec2& u = dirs_[pi.dir_begin + s];
-    const double t = delta.dot(u);
-    if (!(t > t_lo && t < t_hi)) continue;
-    // Exact eq. (3) tests.
-    double den = 2.0 * (t + zj - zi);
-    if (std::abs(den) < 2e-12) continue;
-    double num = zi * zi - zj * zj - 2.0 * zi * t + d2;
-    if (den < 0.0) {
-      den = -den;
-      num = -num;
+  // Segments by chunks of 64: first the interval test and the exact eq. (3)
+  // radius window of every segment into a mask (no branches), then the
+  // passing segments in order.
+  for (int s0 = 0; s0 < pi.num_segments; s0 += 64) {
+    const int s1 = std::min(pi.num_segments, s0 + 64);
+    uint64_t mask = 0;
+    double radii[64];
+    for (int s = s0; s < s1; ++s) {
+      const double t = delta.dot(dirs_[pi.dir_begin + s]);
+      const double den = 2.0 * (t + zj - zi);
+      const double num = zi * zi - zj * zj - 2.0 * zi * t + d2;
+      const double radius = num / den;  // = (−num)/(−den) exactly
+      radii[s - s0] = radius;
+      const bool ok = (t > t_lo) & (t < t_hi) & !(std::abs(den) < 2e-12) & (radius > o.p_min_m) &
+                      (radius < o.p_max_m);
+      mask |= static_cast<uint64_t>(ok) << (s - s0);
     }
-    const double radius = num / den;
-    if (!(radius > o.p_min_m && radius < o.p_max_m)) continue;
-    const Vec2 center = pi.origin + (zi + radius) * u;
-    const Vec2 w = center - pj.origin;  // eq. (5): φ2 inside beam j
-    const double wa = w.dot(pj.axis);
-    if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
-    // Third footprints k > j: the centre lies in the sector boxes of i, j
-    // and k, so k overlaps both i and j (bit k of row_i & row_j). First the
-    // squared form of (i), without branches, then the exact tests.
-    int num_cand = 0;
-    const int w0 = (b + 1) >> 6;
-    for (int word = w0; word < words_; ++word) {
-      uint64_t bits = row_i[word] & row_j[word];
-      if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
-      while (bits != 0) {
-        const int k = (word << 6) + __builtin_ctzll(bits);
-        bits &= bits - 1;
-        const Prepared& pk = prepared_[k];
-        const Vec2 v = center - pk.origin;
-        // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
-        const double dist2 = v.squaredNorm();
-        const double lo = radius + pk.range_m - o.sigma_m;
-        const double hi = radius + pk.range_m + o.sigma_m;
-        third_[num_cand] = k;
-        num_cand += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+    while (mask != 0) {
+      const int s = s0 + __builtin_ctzll(mask);
+      mask &= mask - 1;
+      const double radius = radii[s - s0];
+      const Vec2& u = dirs_[pi.dir_begin + s];
+      const Vec2 center = pi.origin + (zi + radius) * u;
+      const Vec2 w = center - pj.origin;  // eq. (5): φ2 inside beam j
+      const double wa = w.dot(pj.axis);
+      if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
+      // Third footprints k > j: the centre lies in the sector boxes of i, j
+      // and k, so k overlaps both i and j (bit k of row_i & row_j). First the
+      // squared form of (i), without branches, then the exact tests.
+      int num_cand = 0;
+      const int w0 = (b + 1) >> 6;
+      for (int word = w0; word < words_; ++word) {
+        uint64_t bits = row_i[word] & row_j[word];
+        if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
+        while (bits != 0) {
+          const int k = (word << 6) + __builtin_ctzll(bits);
+          bits &= bits - 1;
+          const Prepared& pk = prepared_[k];
+          const Vec2 v = center - pk.origin;
+          // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
+          const double dist2 = v.squaredNorm();
+          const double lo = radius + pk.range_m - o.sigma_m;
+          const double hi = radius + pk.range_m + o.sigma_m;
+          third_[num_cand] = k;
+          num_cand += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+        }
       }
+      CircleHypothesis c;
+      c.confirm_begin = static_cast<int>(out->confirmers.size());
+      for (int q = 0; q < num_cand; ++q) {
+        const Prepared& pk = prepared_[third_[q]];
+        const Vec2 v = center - pk.origin;
+        const double dist = std::sqrt(v.squaredNorm());
+        if (!(std::abs(dist - radius - pk.range_m) < o.sigma_m)) continue;
+        if (v.dot(pk.axis) < dist * pk.cos_half) continue;
+        if ((pk.origin - pi.origin).squaredNorm() < minb2) continue;
+        if ((pk.origin - pj.origin).squaredNorm() < minb2) continue;
+        out->confirmers.push_back(pk.index);
+        ++c.support;
+      }
+      if (c.support == 0) continue;
+      c.center = center;
+      c.radius_m = radius;
+      c.first = pi.index;
+      c.second = pj.index;
+      c.segment = s;
+      out->circles.push_back(c);
     }
-    CircleHypothesis c;
-    c.confirm_begin = static_cast<int>(out->confirmers.size());
-    for (int q = 0; q < num_cand; ++q) {
-      const Prepared& pk = prepared_[third_[q]];
-      const Vec2 v = center - pk.origin;
-      const double dist = std::sqrt(v.squaredNorm());
-      if (!(std::abs(dist - radius - pk.range_m) < o.sigma_m)) continue;
-      if (v.dot(pk.axis) < dist * pk.cos_half) continue;
-      if ((pk.origin - pi.origin).squaredNorm() < minb2) continue;
-      if ((pk.origin - pj.origin).squaredNorm() < minb2) continue;
-      out->confirmers.push_back(pk.index);
-      ++c.support;
-    }
-    if (c.support == 0) continue;
-    c.center = center;
-    c.radius_m = radius;
-    c.first = pi.index;
-    c.second = pj.index;
-    c.segment = s;
-    out->circles.push_back(c);
   }
 }
 
