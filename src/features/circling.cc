@@ -317,27 +317,27 @@ void CirclingFast::ProcessPair(int a, int b, CircleCloud* out) {
   if (!(t_lo < t_hi)) return;
   const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
   const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
-  // Segments by chunks of 64: first the interval test and the exact eq. (3)
-  // radius window of every segment into a mask (no branches), then the
-  // passing segments in order.
+  // Segments by chunks of 64: first the interval test of every segment
+  // into a mask (no branches), then the exact eq. (3) tests of the passing
+  // segments in order.
   for (int s0 = 0; s0 < pi.num_segments; s0 += 64) {
     const int s1 = std::min(pi.num_segments, s0 + 64);
     uint64_t mask = 0;
-    double radii[64];
+    double ts[64];
     for (int s = s0; s < s1; ++s) {
       const double t = delta.dot(dirs_[pi.dir_begin + s]);
-      const double den = 2.0 * (t + zj - zi);
-      const double num = zi * zi - zj * zj - 2.0 * zi * t + d2;
-      const double radius = num / den;  // = (−num)/(−den) exactly
-      radii[s - s0] = radius;
-      const bool ok = (t > t_lo) & (t < t_hi) & !(std::abs(den) < 2e-12) & (radius > o.p_min_m) &
-                      (radius < o.p_max_m);
-      mask |= static_cast<uint64_t>(ok) << (s - s0);
+      ts[s - s0] = t;
+      mask |= static_cast<uint64_t>((t > t_lo) & (t < t_hi)) << (s - s0);
     }
     while (mask != 0) {
       const int s = s0 + __builtin_ctzll(mask);
       mask &= mask - 1;
-      const double radius = radii[s - s0];
+      const double t = ts[s - s0];
+      const double den = 2.0 * (t + zj - zi);
+      if (std::abs(den) < 2e-12) continue;
+      const double num = zi * zi - zj * zj - 2.0 * zi * t + d2;
+      const double radius = num / den;  // = (−num)/(−den) exactly
+      if (!(radius > o.p_min_m && radius < o.p_max_m)) continue;
       const Vec2& u = dirs_[pi.dir_begin + s];
       const Vec2 center = pi.origin + (zi + radius) * u;
       const Vec2 w = center - pj.origin;  // eq. (5): φ2 inside beam j
