@@ -9,6 +9,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__SSE2__) && defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define SALIENT_CIRCLING_AVX 1  // AVX box pass, chosen at run time
+#endif
 
 #include "salient/geometry/angles.h"
 #include "salient/geometry/shapes.h"
@@ -27,6 +31,34 @@ constexpr double kAabbMarginM = 1e-6;
 // rounding (≤ 2^-24 |x|): the float boxes contain the double ones.
 float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::abs(x))); }
 float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
+
+#if defined(SALIENT_CIRCLING_AVX)
+// Bits b ≥ first (b < 64 words) of `adj`: the box [x0, x1] × [y0, y1]
+// overlaps box b of the SoA arrays (padded to a multiple of 8). Same
+// comparisons as the SSE pass, eight boxes at a time.
+__attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* max_x,
+                                              const float* min_y, const float* max_y, float x0,
+                                              float x1, float y0, float y1, int first, int words,
+                                              uint64_t* adj) {
+  const __m256 ax0 = _mm256_set1_ps(x0), ax1 = _mm256_set1_ps(x1);
+  const __m256 ay0 = _mm256_set1_ps(y0), ay1 = _mm256_set1_ps(y1);
+  for (int b0 = first & ~7; b0 < 64 * words; b0 += 8) {
+    const __m256 hit =
+        _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_x + b0), ax1, _CMP_LE_OQ),
+                                    _mm256_cmp_ps(ax0, _mm256_loadu_ps(max_x + b0), _CMP_LE_OQ)),
+                      _mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_y + b0), ay1, _CMP_LE_OQ),
+                                    _mm256_cmp_ps(ay0, _mm256_loadu_ps(max_y + b0), _CMP_LE_OQ)));
+    unsigned m = static_cast<unsigned>(_mm256_movemask_ps(hit));
+    if (b0 < first) m &= ~0u << (first - b0);
+    adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
+  }
+}
+
+bool HasAvx() {
+  static const bool has = __builtin_cpu_supports("avx");
+  return has;
+}
+#endif
 
 bool InRange(const Footprint& f, const CirclingOptions& o) {
   return f.range_m > o.r_min_m && f.range_m < o.r_max_m;
@@ -158,9 +190,10 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     p.index = idx;
     prepared_.push_back(p);
   }
-  // Float SoA copies, padded with boxes that overlap nothing.
+  // Float SoA copies, padded to whole 64-bit words with boxes that overlap
+  // nothing.
   const int np = static_cast<int>(prepared_.size());
-  const size_t padded = static_cast<size_t>((np + 3) & ~3);
+  const size_t padded = static_cast<size_t>(std::max(64 * ((np + 63) / 64), 8));
   const float inf = std::numeric_limits<float>::infinity();
   for (std::vector<float>* v : {&box_min_x_, &box_min_y_}) v->assign(padded, inf);
   for (std::vector<float>* v : {&box_max_x_, &box_max_y_}) v->assign(padded, -inf);
@@ -224,15 +257,21 @@ void CirclingFast::FillRow(int a) {
     ux[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_x_[d] : nan);
     uy[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_y_[d] : nan);
   }
-  for (int b0 = (a + 1) & ~3; b0 < np; b0 += 4) {
-    const __m128 hit = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_x_[b0]), max_x),
-                                             _mm_cmple_ps(min_x, _mm_loadu_ps(&box_max_x_[b0]))),
-                                  _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_y_[b0]), max_y),
-                                             _mm_cmple_ps(min_y, _mm_loadu_ps(&box_max_y_[b0]))));
-    int m = _mm_movemask_ps(hit);
-    if (b0 <= a) m &= ~0u << (a + 1 - b0);
-    adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
-  }
+#if defined(SALIENT_CIRCLING_AVX)
+  if (HasAvx()) {
+    BoxRowAvx(box_min_x_.data(), box_max_x_.data(), box_min_y_.data(), box_max_y_.data(),
+              box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, words_, adj);
+  } else
+#endif
+    for (int b0 = (a + 1) & ~3; b0 < np; b0 += 4) {
+      const __m128 hit = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_x_[b0]), max_x),
+                                               _mm_cmple_ps(min_x, _mm_loadu_ps(&box_max_x_[b0]))),
+                                    _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_y_[b0]), max_y),
+                                               _mm_cmple_ps(min_y, _mm_loadu_ps(&box_max_y_[b0]))));
+      int m = _mm_movemask_ps(hit);
+      if (b0 <= a) m &= ~0u << (a + 1 - b0);
+      adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
+    }
   // Then the pre-test on the blocks of four with some overlap (nonzero
   // nibbles of the row).
   for (int word = (a + 1) >> 6; word < words_; ++word) {

@@ -123,7 +123,7 @@ class CirclingFast {
   std::vector<uint64_t> adjacency_;
   std::vector<uint64_t> candidates_;  // pairs passing PairMayHaveCircle
   std::vector<int> third_;            // third-footprint candidates of one circle
-  // Float copies (SoA, padded to a multiple of 4) for the vectorised pair
+  // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
   // filters: boxes rounded outwards, origins relative to the first prepared
   // footprint. They only reject pairs the exact tests would reject.
   std::vector<float> box_min_x_, box_max_x_, box_min_y_, box_max_y_;
