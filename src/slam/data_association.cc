@@ -191,6 +191,38 @@ double ChiSquareQuantile(double p, int k) {
   return x;
 }
 
+double MinPointDistanceChi2(const EkfSlam& ekf, const Vec2& z, const Mat2& R) {
+  Mat23 Yv;
+  Mat2 Yz;
+  const Vec2 y = InverseRangeBearing(ekf.pose(), z, &Yv, &Yz);
+  Mat3 Pvv;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Pvv(i, j) = ekf.P(i, j);
+  // Pose and observation part of S, common to all landmarks.
+  const Mat2 S0 = Yv * Pvv * Yv.transpose() + Yz * R * Yz.transpose();
+  double best = std::numeric_limits<double>::infinity();
+  for (int l = 0; l < ekf.num_landmarks(); ++l) {
+    const LandmarkInfo& info = ekf.landmark(l);
+    if (info.kind != LandmarkKind::kPoint) continue;
+    Mat23 Plv;  // P(m_l, x_v)
+    Mat2 Pll;
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 3; ++j) Plv(i, j) = ekf.P(info.offset + i, j);
+      for (int j = 0; j < 2; ++j) Pll(i, j) = ekf.P(info.offset + i, info.offset + j);
+    }
+    const Mat2 YvPvl = Yv * Plv.transpose();
+    const Mat2 S = S0 + Pll - YvPvl - YvPvl.transpose();
+    const double det = S(0, 0) * S(1, 1) - S(0, 1) * S(1, 0);
+    if (!(det > 0.0) || !(S(0, 0) > 0.0)) continue;
+    const Vec2 e = y - ekf.point(l);
+    const double d2 =
+        (S(1, 1) * e.x() * e.x() - (S(0, 1) + S(1, 0)) * e.x() * e.y() + S(0, 0) * e.y() * e.y()) /
+        det;
+    best = std::min(best, d2);
+  }
+  return best;
+}
+
 std::vector<int> Associate(const EkfSlam& ekf, LandmarkKind kind, const std::vector<Vec2>& z,
                            const std::vector<Mat2>& R, const AssociationOptions& o,
                            const std::function<bool(int, int)>& compatible) {

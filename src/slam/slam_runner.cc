@@ -121,7 +121,9 @@ void SlamRunner::Observe(double t, const std::vector<PointObservation>& points,
       if (a[k] >= 0) {
         add_pair(a[k], z[k], R[k], unknown[k]);
       } else if (a[k] == kNewLandmark &&
-                 points[unknown[k]].range_m >= options_.min_new_landmark_range_m) {
+                 (points[unknown[k]].range_m >= options_.min_new_landmark_range_m ||
+                  MinPointDistanceChi2(ekf_, z[k], R[k]) >=
+                      options_.association.new_landmark_chi2)) {
         new_unknown.push_back(unknown[k]);
       } else {
         result_.discarded++;

@@ -211,6 +211,57 @@ TEST(Associate, ConfirmedLandmarksComeFirst) {
   EXPECT_EQ(Associate(ekf, LandmarkKind::kPoint, {{2.2, 0.3}}, Rs, o)[0], t);
 }
 
+// Close to the robot the polar gate misjudges a sighting of a known
+// landmark (the bearing swings by radians within a few σ of the estimate):
+// Associate calls it new, the plan-frame test MinPointDistanceChi2 finds it
+// compatible; far from every landmark both agree that it is new.
+TEST(Associate, NearRangeNewLandmarkTestInThePlanFrame) {
+  EkfSlam ekf({});
+  ekf.Reset({0, 0, 0});
+  const Mat2 R = Eigen::Vector2d(0.05 * 0.05, 0.0175 * 0.0175).asDiagonal();
+  EXPECT_TRUE(std::isinf(MinPointDistanceChi2(ekf, {0.3, 0.0}, R)));  // no landmark yet
+  ekf.AddPoint({0.10, 0.0}, 0.05 * 0.05 * Mat2::Identity(), -1, 0);   // σ = 5 cm, 0.1 m ahead
+  const Vec2 z = RangeBearing(ekf.pose(), {-0.06, 0.04});             // 0.16 m from the estimate
+  AssociationOptions o;
+  EXPECT_EQ(Associate(ekf, LandmarkKind::kPoint, {z}, {R}, o)[0], kNewLandmark);
+  EXPECT_LT(MinPointDistanceChi2(ekf, z, R), o.gate_chi2);
+  EXPECT_GT(MinPointDistanceChi2(ekf, {0.45, -1.2}, R), o.new_landmark_chi2);
+}
+
+// A landmark seen only closer than min_new_landmark_range_m (here from the
+// start pose, P0 = 0, the best anchor of the map) is started with own
+// association as with known ids, instead of being dropped.
+TEST(SlamRunner, CloseFirstSightingStartsALandmark) {
+  RbLog log;
+  log.odom_sigma = Vec3(0.01, 0.01, 0.005);
+  log.range_sigma_m = 0.05;
+  log.bearing_sigma_rad = 0.0175;
+  const Vec2 lm(0.35, 0.1);
+  Pose2 truth{0, 0, 0};
+  for (int k = 0; k < 4; ++k) {
+    RbStep s;
+    s.t = k;
+    if (k > 0) {
+      s.odom = {0.02, 0, 0};
+      truth = Compose(truth, s.odom);
+    }
+    s.truth = truth;
+    const Vec2 z = RangeBearing(truth, lm);
+    s.observations.push_back({0, z.x(), z.y()});
+    log.steps.push_back(s);
+  }
+  SlamRunnerOptions o;
+  ASSERT_GT(o.min_new_landmark_range_m, (lm - Vec2(0.06, 0)).norm());
+  for (bool known : {true, false}) {
+    o.use_known_ids = known;
+    const SlamResult r = SlamRunner(o).Run(log);
+    ASSERT_EQ(r.map.points.size(), 1u) << known;
+    EXPECT_EQ(r.new_landmarks, 1);
+    EXPECT_EQ(r.total_updates, 3);
+    EXPECT_LT((r.map.points[0].position - lm).norm(), 1e-6);
+  }
+}
+
 // The landmark path of exploration logs: a straight drive past two known
 // landmarks with exact `lm` records reproduces the truth exactly.
 TEST(SlamRunner, ExplorationLogLandmarkPathHandChecked) {

@@ -53,6 +53,18 @@ std::vector<int> Associate(const EkfSlam& ekf, LandmarkKind kind, const std::vec
                            const std::vector<Mat2>& R, const AssociationOptions& options,
                            const std::function<bool(int, int)>& compatible = nullptr);
 
+// Returns the smallest squared Mahalanobis distance, in the plan frame,
+// between the point that observation z = (range, bearing) with covariance R
+// places by the inverse model (eq. 8) and each point landmark m_l:
+//   d² = eᵀ S⁻¹ e,  e = y(x_v, z) − m_l,
+//   S = [Y_v −I] P_{(v,l)} [Y_v −I]ᵀ + Y_z R Y_zᵀ   (eq. 10 Jacobians),
+// or +inf when there is no point landmark. At short range this is the
+// reliable "no known landmark here" test: y is nearly linear there (its
+// errors scale with r·σ_θ), whereas the bearing prediction h(x, m) that
+// Associate gates on is not (∂b/∂m grows as 1/r, so a close sighting of a
+// known landmark can fail the polar gate). Cost O(landmarks), O(1) each.
+double MinPointDistanceChi2(const EkfSlam& ekf, const Vec2& z, const Mat2& R);
+
 // Returns the χ²(k) quantile for probability p (Wilson–Hilferty with a
 // Newton refinement on the regularized gamma; |error| < 1e-6 for k ≤ 200).
 double ChiSquareQuantile(double p, int k);

@@ -53,9 +53,15 @@ struct SlamRunnerOptions {
   // Point observations closer than this are dropped (the bearing of a
   // landmark a few cm away is meaningless and the model is singular at 0).
   double min_range_m = 0.1;
-  // ... and closer than this they update but never start a landmark (the
-  // inverse model, eq. 8, is too nonlinear there: on large.txt a 0.2 m
-  // sighting started a duplicate).
+  // Closer than this, an unassociated sighting starts a landmark only when it
+  // is also incompatible (d² ≥ association.new_landmark_chi2) with every
+  // point landmark in the plan frame (MinPointDistanceChi2): the polar gate
+  // is unreliable at short range (the bearing of a landmark a few σ away
+  // swings by radians; earlier, on large.txt, a 0.2 m sighting started a
+  // duplicate), but dropping such sightings outright lost large.txt's id 147,
+  // seen at 0.50 and 0.44 m from the first two poses (P0 = 0) and next at
+  // step 103: the best-anchored landmark of the map, whose loss alone raised
+  // the ATE from 0.0353 to 0.0413 m (known ids) and 0.0357 to 0.0417 m (NN).
   double min_new_landmark_range_m = 0.5;
   // Multiplies the covariance of front-end (sonar) observations; lm records
   // and rb logs use their headers' σ as is. Default 1.5: the sonar
