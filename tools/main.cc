@@ -1,8 +1,8 @@
 // salient: plan cylinder landmarks for sonar EKF-SLAM. See README.md.
 #include <CLI/CLI.hpp>
 #include <exception>
-#include <opencv2/core.hpp>
 #include <iostream>
+#include <opencv2/core.hpp>
 
 #include "commands.h"
 #include "salient/io/atomic_file.h"
