@@ -13,6 +13,7 @@
 
 #include "salient/io/atomic_file.h"
 #include "salient/io/error.h"
+#include "salient/io/yaml_input.h"
 
 namespace salient {
 namespace {
@@ -39,19 +40,6 @@ std::string Num(double v) {
   return buf;
 }
 
-std::string Describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Scalar:
-      return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    default:
-      return "nothing";
-  }
-}
-
 // Reads one sweep document, failing with file:line: key.
 class Parser {
  public:
@@ -67,12 +55,13 @@ class Parser {
       throw InputError(file_, e.mark.line + 1, "", "invalid YAML: " + e.msg);
     }
     if (!root.IsMap()) {
-      Fail(root, "", "expected a mapping starting with 'salient_sweep: 1', got " + Describe(root));
+      Fail(root, "",
+           "expected a mapping starting with 'salient_sweep: 1', got " + DescribeYamlNode(root));
     }
     const YAML::Node version = root["salient_sweep"];
     if (!version) Fail(root, "salient_sweep", "missing; expected 'salient_sweep: 1'");
     if (Int(version, "salient_sweep") != 1) {
-      Fail(version, "salient_sweep", "expected format version 1, got " + Describe(version));
+      Fail(version, "salient_sweep", "expected format version 1, got " + DescribeYamlNode(version));
     }
     CheckKeys(root, "",
               {"salient_sweep", "name", "maps", "strategies", "sensors", "seeds", "simulation",
@@ -187,7 +176,7 @@ class Parser {
   }
 
   void CheckMap(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsMap()) Fail(n, key, "expected a mapping, got " + Describe(n));
+    if (!n.IsMap()) Fail(n, key, "expected a mapping, got " + DescribeYamlNode(n));
   }
 
   void CheckKeys(const YAML::Node& n, const std::string& key,
@@ -213,42 +202,43 @@ class Parser {
 
   void ForEach(const YAML::Node& n, const std::string& key,
                const std::function<void(const YAML::Node&, const std::string&)>& f) const {
-    if (!n.IsSequence()) Fail(n, key, "expected a list, got " + Describe(n));
+    if (!n.IsSequence()) Fail(n, key, "expected a list, got " + DescribeYamlNode(n));
     for (size_t i = 0; i < n.size(); ++i) f(n[i], key + "[" + std::to_string(i) + "]");
   }
 
   std::string String(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar() || n.Scalar().empty()) Fail(n, key, "expected a string, got " + Describe(n));
+    if (!n.IsScalar() || n.Scalar().empty())
+      Fail(n, key, "expected a string, got " + DescribeYamlNode(n));
     return n.Scalar();
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
     double v = 0.0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-      Fail(n, key, "expected a number, got " + Describe(n));
+      Fail(n, key, "expected a number, got " + DescribeYamlNode(n));
     }
     return v;
   }
   double Positive(const YAML::Node& n, const std::string& key) const {
     const double v = Number(n, key);
-    if (!(v > 0.0)) Fail(n, key, "expected a positive number, got " + Describe(n));
+    if (!(v > 0.0)) Fail(n, key, "expected a positive number, got " + DescribeYamlNode(n));
     return v;
   }
   double NonNegative(const YAML::Node& n, const std::string& key) const {
     const double v = Number(n, key);
-    if (v < 0.0) Fail(n, key, "expected a number >= 0, got " + Describe(n));
+    if (v < 0.0) Fail(n, key, "expected a number >= 0, got " + DescribeYamlNode(n));
     return v;
   }
   long long Int(const YAML::Node& n, const std::string& key) const {
     long long v = 0;
     if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-      Fail(n, key, "expected an integer, got " + Describe(n));
+      Fail(n, key, "expected an integer, got " + DescribeYamlNode(n));
     }
     return v;
   }
   uint64_t Seed(const YAML::Node& n, const std::string& key) const {
     const long long v = Int(n, key);
-    if (v < 0) Fail(n, key, "expected a seed >= 0, got " + Describe(n));
+    if (v < 0) Fail(n, key, "expected a seed >= 0, got " + DescribeYamlNode(n));
     return static_cast<uint64_t>(v);
   }
 

@@ -6,26 +6,6 @@
 #include "salient/geometry/angles.h"
 
 namespace salient {
-namespace {
-
-// Below this |h| = |Δθ/2| the series is used (error ~ h^6/5040 < 1e-26).
-constexpr double kSmallHalfAngle = 1e-4;
-
-// sinc(h) = sin(h)/h and its derivative.
-void Sinc(double h, double* s, double* ds_dh) {
-  if (std::abs(h) < kSmallHalfAngle) {
-    const double h2 = h * h;
-    *s = 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
-    *ds_dh = -h / 3.0 + h * h2 / 30.0;
-  } else {
-    const double sh = std::sin(h), ch = std::cos(h);
-    *s = sh / h;
-    *ds_dh = (h * ch - sh) / (h * h);
-  }
-}
-
-}  // namespace
-
 Pose2 IntegrateDiffDrive(const Pose2& x, double d_left_m, double d_right_m, double wheel_base_m,
                          Mat3* J_x_pose, Mat32* J_x_wheels) {
   assert(wheel_base_m > 0.0);

@@ -6,24 +6,6 @@
 #include "salient/geometry/angles.h"
 
 namespace salient {
-namespace {
-
-constexpr double kSmallHalfAngle = 1e-4;
-
-void Sinc(double h, double* s, double* ds_dh) {
-  if (std::abs(h) < kSmallHalfAngle) {
-    const double h2 = h * h;
-    *s = 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
-    *ds_dh = -h / 3.0 + h * h2 / 30.0;
-  } else {
-    const double sh = std::sin(h), ch = std::cos(h);
-    *s = sh / h;
-    *ds_dh = (h * ch - sh) / (h * h);
-  }
-}
-
-}  // namespace
-
 Pose2 WheelIncrement(double d_left_m, double d_right_m, double wheel_base_m,
                      Mat32* J_delta_wheels) {
   assert(wheel_base_m > 0.0);
@@ -63,7 +45,8 @@ Mat3 IncrementNoise(const Pose2& delta, const OdometryNoiseOptions& o) {
   // the chord, sign from the forward component.
   const double chord = std::hypot(delta.x, delta.y);
   const double h = 0.5 * delta.theta;
-  const double s = std::abs(h) < kSmallHalfAngle ? 1.0 - h * h / 6.0 : std::sin(h) / h;
+  double s = 1.0, ds_dh = 0.0;
+  Sinc(h, &s, &ds_dh);
   const double d = (delta.x < 0.0 ? -chord : chord) / s;
   const double half = 0.5 * delta.theta * o.wheel_base_m;
   return WheelTravelNoise(d - half, d + half, o);

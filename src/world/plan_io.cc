@@ -11,6 +11,7 @@
 
 #include "salient/io/atomic_file.h"
 #include "salient/io/error.h"
+#include "salient/io/yaml_input.h"
 
 namespace salient {
 namespace {
@@ -24,21 +25,6 @@ std::string Stem(const std::string& path) {
   const size_t dot = base.find_last_of('.');
   if (dot != std::string::npos && dot > 0) base = base.substr(0, dot);
   return base;
-}
-
-std::string Describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null:
-      return "nothing";
-    case YAML::NodeType::Scalar:
-      return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    default:
-      return "nothing";
-  }
 }
 
 // Reads one YAML document into a FloorPlan, failing with file:line: key.
@@ -55,15 +41,16 @@ class Parser {
     }
     const YAML::Node& root = loaded;
     if (!root.IsMap()) {
-      Fail(root, "",
-           "expected a YAML mapping starting with 'salient_plan: 1', got " + Describe(root));
+      Fail(
+          root, "",
+          "expected a YAML mapping starting with 'salient_plan: 1', got " + DescribeYamlNode(root));
     }
     const YAML::Node version = root["salient_plan"];
     if (!version)
       Fail(root, "salient_plan", "missing; expected 'salient_plan: 1' (format version)");
     int v = 0;
     if (!version.IsScalar() || !YAML::convert<int>::decode(version, v) || v != 1) {
-      Fail(version, "salient_plan", "expected format version 1, got " + Describe(version));
+      Fail(version, "salient_plan", "expected format version 1, got " + DescribeYamlNode(version));
     }
     CheckKeys(
         root, "",
@@ -169,7 +156,7 @@ class Parser {
   }
 
   void CheckMap(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsMap()) Fail(n, key, "expected a mapping, got " + Describe(n));
+    if (!n.IsMap()) Fail(n, key, "expected a mapping, got " + DescribeYamlNode(n));
   }
 
   void CheckKeys(const YAML::Node& map, const std::string& key,
@@ -200,35 +187,35 @@ class Parser {
 
   template <typename F>
   void ForEach(const YAML::Node& list, const std::string& key, F&& f) const {
-    if (!list.IsSequence()) Fail(list, key, "expected a list, got " + Describe(list));
+    if (!list.IsSequence()) Fail(list, key, "expected a list, got " + DescribeYamlNode(list));
     for (size_t i = 0; i < list.size(); ++i) {
       f(list[i], key + "[" + std::to_string(i) + "]", i);
     }
   }
 
   std::string String(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) Fail(n, key, "expected a string, got " + Describe(n));
+    if (!n.IsScalar()) Fail(n, key, "expected a string, got " + DescribeYamlNode(n));
     return n.Scalar();
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
     double v = 0.0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
-      Fail(n, key, "expected a number, got " + Describe(n));
+      Fail(n, key, "expected a number, got " + DescribeYamlNode(n));
     }
-    if (!std::isfinite(v)) Fail(n, key, "expected a finite number, got " + Describe(n));
+    if (!std::isfinite(v)) Fail(n, key, "expected a finite number, got " + DescribeYamlNode(n));
     return v;
   }
 
   double Positive(const YAML::Node& n, const std::string& key) const {
     const double v = Number(n, key);
-    if (!(v > 0.0)) Fail(n, key, "expected a positive number, got " + Describe(n));
+    if (!(v > 0.0)) Fail(n, key, "expected a positive number, got " + DescribeYamlNode(n));
     return v;
   }
 
   Vec2 Point(const YAML::Node& n, const std::string& key) const {
     if (!n.IsSequence() || n.size() != 2) {
-      Fail(n, key, "expected an [x, y] point, got " + Describe(n));
+      Fail(n, key, "expected an [x, y] point, got " + DescribeYamlNode(n));
     }
     return {Number(n[0], key), Number(n[1], key)};
   }
@@ -238,7 +225,7 @@ class Parser {
     if (!n.IsSequence() || n.size() < min_count) {
       Fail(n, key,
            "expected at least " + std::to_string(min_count) + " " + what + ", got " +
-               (n.IsSequence() ? std::to_string(n.size()) : Describe(n)));
+               (n.IsSequence() ? std::to_string(n.size()) : DescribeYamlNode(n)));
     }
     std::vector<Vec2> out;
     for (size_t i = 0; i < n.size(); ++i) {
@@ -283,7 +270,7 @@ class Parser {
   std::vector<int> Sonars(const YAML::Node& n) const {
     const std::string key = "robot.active_sonars";
     if (!n.IsSequence() || n.size() == 0) {
-      Fail(n, key, "expected a non-empty list of sonar numbers 0..15, got " + Describe(n));
+      Fail(n, key, "expected a non-empty list of sonar numbers 0..15, got " + DescribeYamlNode(n));
     }
     std::vector<int> out;
     std::set<int> seen;
@@ -293,7 +280,8 @@ class Parser {
       const std::string k = key + "[" + std::to_string(i) + "]";
       if (!n[i].IsScalar() || !YAML::convert<int>::decode(n[i], s) || s < 0 || s >= count) {
         Fail(n[i], k,
-             "expected a sonar number 0.." + std::to_string(count - 1) + ", got " + Describe(n[i]));
+             "expected a sonar number 0.." + std::to_string(count - 1) + ", got " +
+                 DescribeYamlNode(n[i]));
       }
       if (!seen.insert(s).second) Fail(n[i], k, "sonar " + std::to_string(s) + " listed twice");
       out.push_back(s);

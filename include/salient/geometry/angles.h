@@ -22,6 +22,22 @@ inline double WrapAngle(double a) {
 // Returns the signed smallest difference a - b, wrapped into [-pi, pi).
 inline double AngleDiff(double a, double b) { return WrapAngle(a - b); }
 
+// sinc(h) = sin(h)/h into *s and its derivative into *ds_dh, with the Taylor
+// series below |h| = 1e-4 (error ~ h^6/5040 < 1e-26). The arc of the
+// differential-drive model (eq. 7) has chord length d·sinc(Δθ/2).
+inline void Sinc(double h, double* s, double* ds_dh) {
+  constexpr double kSmallHalfAngle = 1e-4;
+  if (std::abs(h) < kSmallHalfAngle) {
+    const double h2 = h * h;
+    *s = 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
+    *ds_dh = -h / 3.0 + h * h2 / 30.0;
+  } else {
+    const double sh = std::sin(h), ch = std::cos(h);
+    *s = sh / h;
+    *ds_dh = (h * ch - sh) / (h * h);
+  }
+}
+
 }  // namespace salient
 
 #endif  // SALIENT_GEOMETRY_ANGLES_H_
