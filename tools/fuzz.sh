@@ -10,6 +10,8 @@
 #   tools/fuzz.sh 20                 every target, 20 s each (CI)
 #   tools/fuzz.sh 60 plan_yaml dxf   only these targets
 #   FUZZ_NO_BUILD=1 tools/fuzz.sh    run the targets already built
+#   FUZZ_SEED=7 tools/fuzz.sh        fixed libFuzzer seed (tools/test.sh uses 1;
+#                                    default 0: a random seed per run)
 #
 # Reproduce a crash: build-fuzz/fuzz_<target> build-fuzz/artifacts/<target>/crash-...
 set -euo pipefail
@@ -51,7 +53,7 @@ for t in "${targets[@]}"; do
   [ -d "$seeds" ] && cp -n "$seeds"/* "$work"/ 2>/dev/null || true
   log="$build/fuzz_$t.log"
   echo "fuzz: $t for ${seconds}s (log $log)" >&2
-  if "$build/fuzz_$t" -max_total_time="$seconds" -timeout="${FUZZ_INPUT_TIMEOUT:-60}" -rss_limit_mb=2048 -max_len=8192 \
+  if "$build/fuzz_$t" -max_total_time="$seconds" -timeout="${FUZZ_INPUT_TIMEOUT:-60}" -rss_limit_mb=2048 -max_len=8192 -seed="${FUZZ_SEED:-0}" \
       -print_final_stats=1 -artifact_prefix="$art/" "$work" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 || true)

@@ -19,6 +19,6 @@ if [ "${SALIENT_SKIP_SANITIZE:-0}" != 1 ]; then
 fi
 if [ "${SALIENT_SKIP_FUZZ:-0}" != 1 ]; then
   start=$(date +%s)
-  bash "$here/tools/fuzz.sh" "${CI_FUZZ_SECONDS:-20}"
+  FUZZ_SEED=${FUZZ_SEED:-1} bash "$here/tools/fuzz.sh" "${CI_FUZZ_SECONDS:-20}"
   echo "test: fuzz pass $(( $(date +%s) - start )) s" >&2
 fi

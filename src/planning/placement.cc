@@ -456,7 +456,6 @@ PlacementResult PlacementOptimizer::Optimize(int k) const {
   PlacementResult best;
   bool have = false;
   int evaluations = static_cast<int>(candidates_.size());
-  int swaps = 0;
   for (int first : openers) {
     std::vector<int> chosen = GreedyFrom(k, first, &evaluations);
     PlacementResult r;
@@ -468,7 +467,6 @@ PlacementResult PlacementOptimizer::Optimize(int k) const {
       best = out;
       have = true;
     }
-    swaps += r.swaps;
   }
   best.gain_evaluations = evaluations;
   return best;

@@ -285,7 +285,7 @@ std::vector<TextCase> PlacementCases() {
        {"bad.yaml:8:", "cylinders[1].radius"}},
       {"AbsurdRadius",
        Replace(kPlacement, 8, "    radius: 1e6"),
-       {"bad.yaml:8:", "cylinders[1].radius", "(0, 2]"}},
+       {"bad.yaml:8:", "cylinders[1].radius", "[0.005, 2]"}},
       {"NaNCoordinate",
        Replace(kPlacement, 6, "    x: .nan"),
        {"bad.yaml:6:", "cylinders[1].x", "finite"}},

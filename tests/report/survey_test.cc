@@ -134,6 +134,22 @@ TEST(PlacementIoTest, RoundTripAndErrors) {
   EXPECT_DOUBLE_EQ(back.cylinders[0].circle.center.x(), 3.25);
   EXPECT_DOUBLE_EQ(back.cylinders[1].circle.radius_m, 0.12);
   EXPECT_FALSE(back.cylinders[1].reference_corner.has_value());
+  // What the reader accepts, the writer writes back readably: the smallest
+  // radius survives 0.1 mm rounding, huge numbers keep all their digits, and
+  // a plan name with quotes and line breaks is escaped.
+  PlacementFile edge;
+  edge.plan = "a \"quoted\"\nname: [x]";
+  edge.cylinders.push_back({1, {{1e300, -2.5e12}, 0.005}, std::nullopt, 1e200});
+  const PlacementFile edge_back = ParsePlacementYaml(FormatPlacementYaml(edge), "e.yaml");
+  EXPECT_EQ(edge_back.plan, edge.plan);
+  ASSERT_EQ(edge_back.cylinders.size(), 1u);
+  EXPECT_DOUBLE_EQ(edge_back.cylinders[0].circle.center.x(), 1e300);
+  EXPECT_DOUBLE_EQ(edge_back.cylinders[0].circle.center.y(), -2.5e12);
+  EXPECT_DOUBLE_EQ(edge_back.cylinders[0].circle.radius_m, 0.005);
+  EXPECT_THROW(
+      ParsePlacementYaml("salient_placement: 1\ncylinders:\n  - {x: 1, y: 2, radius: 0.00004}\n",
+                         "p.yaml"),
+      InputError);
   EXPECT_THROW(ParsePlacementYaml("salient_placement: 2\ncylinders: []\n", "p.yaml"), InputError);
   try {
     ParsePlacementYaml("salient_placement: 1\ncylinders:\n  - {x: 1, y: 2, radius: -1}\n",
