@@ -103,6 +103,7 @@ void AddVerifyCommand(CLI::App& app) {
     const PlacementFile placement = ReadPlacementYaml(a->placement);
     VerificationArm with{"optimized", {}};
     for (const PlacedCylinder& c : placement.cylinders) with.cylinders.push_back(c.circle);
+    ValidateCylinders(r.plan, with.cylinders, a->placement);
     VerificationOptions vo;
     vo.num_seeds = a->seeds;
     vo.first_seed = a->first_seed;

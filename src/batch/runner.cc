@@ -179,6 +179,7 @@ json ExecuteRun(const RunSpec& run, std::string* stage) {
       break;
     case StrategyKind::kManual:
       cylinders = run.strategy.cylinders;
+      ValidateCylinders(plan, cylinders, "strategy " + run.strategy.Label());
       break;
     case StrategyKind::kOptimized:
     case StrategyKind::kRandom: {

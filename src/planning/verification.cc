@@ -8,6 +8,9 @@
 #include <mutex>
 #include <thread>
 
+#include "salient/io/error.h"
+#include "salient/world/plan_validation.h"
+
 namespace salient {
 namespace {
 
@@ -107,6 +110,18 @@ std::string Percent(double x) {
   return buf;
 }
 
+std::string Point(const Vec2& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "(%.3f, %.3f)", p.x(), p.y());
+  return buf;
+}
+
+std::string Metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3f m", v);
+  return buf;
+}
+
 }  // namespace
 
 FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Circle>& cylinders,
@@ -116,6 +131,36 @@ FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Circle>& cylind
     out.cylinders.push_back({prefix + "-" + std::to_string(i + 1), cylinders[i]});
   }
   return out;
+}
+
+void ValidateCylinders(const FloorPlan& plan, const std::vector<Circle>& cylinders,
+                       const std::string& source) {
+  auto key = [](size_t i) { return "cylinders[" + std::to_string(i) + "]"; };
+  for (size_t i = 0; i < cylinders.size(); ++i) {
+    const Circle& c = cylinders[i];
+    std::string what;
+    const double clearance = LegClearance(plan, c.center, c.center, &what);
+    if (clearance < c.radius_m) {
+      throw InputError(source, 0, key(i),
+                       "cylinder at " + Point(c.center) + " overlaps " + what + " (centre " +
+                           Metres(clearance) + " from it, radius " + Metres(c.radius_m) + ")");
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if ((c.center - cylinders[j].center).norm() < c.radius_m + cylinders[j].radius_m) {
+        throw InputError(source, 0, key(i),
+                         "cylinder at " + Point(c.center) + " overlaps " + key(j));
+      }
+    }
+  }
+  FloorPlan world = plan;
+  for (size_t i = 0; i < cylinders.size(); ++i) world.cylinders.push_back({key(i), cylinders[i]});
+  PlanValidationOptions options;
+  const std::vector<PlanProblem> problems = FindPlanProblems(world, options);
+  if (!problems.empty()) {
+    throw InputError(source, 0, "cylinders",
+                     "the cylinders block the plan's route: " + problems.front().key + ": " +
+                         problems.front().message);
+  }
 }
 
 RunMetrics MetricsOf(const SlamResult& result, double curve_step_s, double divergence_ate_m) {

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include "salient/io/error.h"
+#include "salient/world/plan_io.h"
 
 namespace salient {
 namespace {
@@ -40,6 +44,30 @@ TEST(VerificationTest, WithCylindersNamesThem) {
   ASSERT_EQ(with.cylinders.size(), 2u);
   EXPECT_EQ(with.cylinders[1].name, "cyl-2");
   EXPECT_DOUBLE_EQ(with.cylinders[1].circle.center.y(), 4.0);
+}
+
+// The home plan's route passes (5.0, 3.3) on leg 39 -> 40 and keeps about
+// 0.55 m from (4.6, 3.7); the outline wall runs along y = 0.
+TEST(VerificationTest, ValidateCylindersRejectsWhatCannotStand) {
+  const FloorPlan home = LoadPlanYaml(std::string(SALIENT_SOURCE_DIR) + "/maps/home.yaml");
+  EXPECT_NO_THROW(ValidateCylinders(home, {{{4.6, 3.7}, 0.1}, {{8.9, 6.2}, 0.1}}, "p.yaml"));
+  auto message = [&](const std::vector<Circle>& cylinders) -> std::string {
+    try {
+      ValidateCylinders(home, cylinders, "p.yaml");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string blocks = message({{{4.6, 3.7}, 0.1}, {{5.0, 3.3}, 0.1}});
+  EXPECT_NE(blocks.find("p.yaml"), std::string::npos) << blocks;
+  EXPECT_NE(blocks.find("route"), std::string::npos) << blocks;
+  EXPECT_NE(blocks.find("cylinders[1]"), std::string::npos) << blocks;
+  const std::string in_wall = message({{{4.6, 3.7}, 0.1}, {{3.0, 0.05}, 0.1}});
+  EXPECT_NE(in_wall.find("cylinders[1]"), std::string::npos) << in_wall;
+  EXPECT_NE(in_wall.find("overlaps"), std::string::npos) << in_wall;
+  const std::string stacked = message({{{4.6, 3.7}, 0.1}, {{4.65, 3.7}, 0.1}});
+  EXPECT_NE(stacked.find("overlaps cylinders[0]"), std::string::npos) << stacked;
 }
 
 }  // namespace

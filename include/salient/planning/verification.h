@@ -90,6 +90,16 @@ struct VerificationResult {
 FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Circle>& cylinders,
                         const std::string& prefix = "cyl");
 
+// Throws InputError(source, 0, "cylinders[i]", ...) when cylinder i cannot
+// stand where it is (it overlaps a wall, obstacle or another cylinder) and
+// InputError(source, 0, "cylinders", ...) when the cylinders together make
+// the plan's route undrivable for the robot (world/plan_validation.h; the
+// message names the blocking cylinder and the waypoint or leg). Placements
+// that `salient plan` writes pass by construction; hand-edited ones may not,
+// and a simulated robot driving through a cylinder proves nothing.
+void ValidateCylinders(const FloorPlan& plan, const std::vector<Circle>& cylinders,
+                       const std::string& source);
+
 // Runs every arm × seed (in parallel, results independent of the thread
 // count) and compares arms[1..] with arms[0]. Precondition: !arms.empty().
 VerificationResult Verify(const FloorPlan& plan, const std::vector<VerificationArm>& arms,
