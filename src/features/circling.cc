@@ -26,15 +26,22 @@ constexpr double kBeamTolRad = 1e-9;
 // Margins of CirclingFast's centre-region boxes (rounding of the centre).
 constexpr double kAabbMarginRad = 1e-6;
 constexpr double kAabbMarginM = 1e-6;
+// CandidateRow's float form of eq. (5) tests the centre against beam j
+// widened by this angle (far more than the float rounding of the normals).
+constexpr double kBeamPretestRad = 1e-3;
 
 // Float conversions moved outwards by far more than the conversion's
 // rounding (≤ 2^-24 |x|): the float boxes contain the double ones.
+// Floats per footprint in CirclingFast's pair_f_.
+constexpr int kPairFloats = 8;
+
 float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::abs(x))); }
 float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
 
 #if defined(SALIENT_CIRCLING_AVX)
-// Bits b ≥ first (b < 64 words) of `adj`: the box [x0, x1] × [y0, y1]
-// overlaps box b of the SoA arrays (padded to a multiple of 8). Same
+// Sets words first/64 … words − 1 of `adj`, bit b set for b ≥ first when the
+// box [x0, x1] × [y0, y1] overlaps box b of the SoA arrays (padded to whole
+// words). Same
 // comparisons as the SSE pass, eight boxes at a time.
 __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* max_x,
                                               const float* min_y, const float* max_y, float x0,
@@ -42,15 +49,20 @@ __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* m
                                               uint64_t* adj) {
   const __m256 ax0 = _mm256_set1_ps(x0), ax1 = _mm256_set1_ps(x1);
   const __m256 ay0 = _mm256_set1_ps(y0), ay1 = _mm256_set1_ps(y1);
-  for (int b0 = first & ~7; b0 < 64 * words; b0 += 8) {
-    const __m256 hit =
-        _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_x + b0), ax1, _CMP_LE_OQ),
-                                    _mm256_cmp_ps(ax0, _mm256_loadu_ps(max_x + b0), _CMP_LE_OQ)),
-                      _mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_y + b0), ay1, _CMP_LE_OQ),
-                                    _mm256_cmp_ps(ay0, _mm256_loadu_ps(max_y + b0), _CMP_LE_OQ)));
-    unsigned m = static_cast<unsigned>(_mm256_movemask_ps(hit));
-    if (b0 < first) m &= ~0u << (first - b0);
-    adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
+  // Each 64-bit word is assembled in a register and stored once (an |= to
+  // memory per block would chain every block through store forwarding).
+  for (int word = first >> 6; word < words; ++word) {
+    uint64_t bits = 0;
+    for (int b0 = word << 6; b0 < (word + 1) << 6; b0 += 8) {
+      const __m256 hit =
+          _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_x + b0), ax1, _CMP_LE_OQ),
+                                      _mm256_cmp_ps(ax0, _mm256_loadu_ps(max_x + b0), _CMP_LE_OQ)),
+                        _mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_y + b0), ay1, _CMP_LE_OQ),
+                                      _mm256_cmp_ps(ay0, _mm256_loadu_ps(max_y + b0), _CMP_LE_OQ)));
+      bits |= static_cast<uint64_t>(static_cast<unsigned>(_mm256_movemask_ps(hit))) << (b0 & 63);
+    }
+    if (word == first >> 6) bits &= ~uint64_t{0} << (first & 63);
+    adj[word] = bits;
   }
 }
 
@@ -132,6 +144,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   seg_rot.clear();
   Vec2 edge_rot = Vec2::Zero();
   double cos_half = 1.0;
+  double pretest_half = 0.0;
+  Vec2 pretest_rot = Vec2::Zero();
   const double inner_pad = o.p_min_m - o.sigma_m;
   const double outer_pad = o.p_max_m + o.sigma_m;
   for (int idx = 0; idx < static_cast<int>(fp.size()); ++idx) {
@@ -149,6 +163,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
       const double edge = half + kAabbMarginRad;
       edge_rot = Vec2(std::cos(edge), std::sin(edge));
       cos_half = std::cos(half + kBeamTolRad);
+      pretest_half = half + kBeamPretestRad;
+      pretest_rot = Vec2(std::cos(pretest_half), std::sin(pretest_half));
     }
     Prepared p;
     p.origin = f.origin;
@@ -188,6 +204,17 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     p.box_min = lo - Vec2::Constant(kAabbMarginM);
     p.box_max = hi + Vec2::Constant(kAabbMarginM);
     p.index = idx;
+    // Inward normals of the edges of beam j widened to β/2 + kBeamPretestRad,
+    // n+ = (sin(θ + h), −cos(θ + h)) and n− = (−sin(θ − h), cos(θ − h)):
+    // a direction w is inside the widened beam iff n+·w ≥ 0 and n−·w ≥ 0
+    // (h < 90°; wider beams get zero normals, which accept everything).
+    p.pretest_normals.setZero();
+    if (pretest_half < 0.5 * kPi - 1e-3) {
+      const double ca = p.axis.x(), sa = p.axis.y();
+      const double ch = pretest_rot.x(), sh = pretest_rot.y();
+      p.pretest_normals << sa * ch + ca * sh, -(ca * ch - sa * sh), -(sa * ch - ca * sh),
+          ca * ch + sa * sh;
+    }
     prepared_.push_back(p);
   }
   // Float SoA copies, padded to whole 64-bit words with boxes that overlap
@@ -197,19 +224,30 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const float inf = std::numeric_limits<float>::infinity();
   for (std::vector<float>* v : {&box_min_x_, &box_min_y_}) v->assign(padded, inf);
   for (std::vector<float>* v : {&box_max_x_, &box_max_y_}) v->assign(padded, -inf);
-  for (std::vector<float>* v : {&ox_, &oy_, &z_, &zz_}) v->assign(padded, 0.0f);
+  // (x, y, z, z², n+, n−) per footprint for CandidateRow, then one all-NaN
+  // entry.
+  pair_f_.assign(kPairFloats * static_cast<size_t>(np + 1),
+                 std::numeric_limits<float>::quiet_NaN());
   const Vec2 ref = np > 0 ? prepared_[0].origin : Vec2::Zero();
+  double max_coord = 0.0;
   for (int a = 0; a < np; ++a) {
     const Prepared& p = prepared_[a];
     box_min_x_[a] = FloatDown(p.box_min.x() - ref.x());
     box_min_y_[a] = FloatDown(p.box_min.y() - ref.y());
     box_max_x_[a] = FloatUp(p.box_max.x() - ref.x());
     box_max_y_[a] = FloatUp(p.box_max.y() - ref.y());
-    ox_[a] = static_cast<float>(p.origin.x() - ref.x());
-    oy_[a] = static_cast<float>(p.origin.y() - ref.y());
-    z_[a] = static_cast<float>(p.range_m);
-    zz_[a] = static_cast<float>(p.range_m * p.range_m);
+    float* f = &pair_f_[kPairFloats * static_cast<size_t>(a)];
+    max_coord =
+        std::max({max_coord, std::abs(p.origin.x() - ref.x()), std::abs(p.origin.y() - ref.y())});
+    f[0] = static_cast<float>(p.origin.x() - ref.x());
+    f[1] = static_cast<float>(p.origin.y() - ref.y());
+    f[2] = static_cast<float>(p.range_m);
+    f[3] = static_cast<float>(p.range_m * p.range_m);
+    for (int c = 0; c < 4; ++c) f[4 + c] = static_cast<float>(p.pretest_normals[c]);
   }
+  // Bound on the error of a float coordinate difference (≥ 16× the
+  // rounding 2^-24 |x| of each coordinate).
+  coord_tol_ = 1e-6 * (1.0 + max_coord);
   dir_x_.resize(dirs_.size());
   dir_y_.resize(dirs_.size());
   for (size_t d = 0; d < dirs_.size(); ++d) {
@@ -218,26 +256,88 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   }
 }
 
-void CirclingFast::FillRow(int a) {
+void CirclingFast::FillBoxRow(int a) {
   const int np = static_cast<int>(prepared_.size());
   uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
-  uint64_t* cand = candidates_.data() + static_cast<size_t>(a) * words_;
+#if defined(SALIENT_CIRCLING_AVX)
+  if (HasAvx()) {
+    BoxRowAvx(box_min_x_.data(), box_max_x_.data(), box_min_y_.data(), box_max_y_.data(),
+              box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, words_, adj);
+    return;
+  }
+#endif
 #if defined(__SSE2__)
-  // Four footprints b at a time: box overlap, then (where some box overlaps)
+  const __m128 min_x = _mm_set1_ps(box_min_x_[a]), max_x = _mm_set1_ps(box_max_x_[a]);
+  const __m128 min_y = _mm_set1_ps(box_min_y_[a]), max_y = _mm_set1_ps(box_max_y_[a]);
+  for (int b0 = (a + 1) & ~3; b0 < np; b0 += 4) {
+    const __m128 hit = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_x_[b0]), max_x),
+                                             _mm_cmple_ps(min_x, _mm_loadu_ps(&box_max_x_[b0]))),
+                                  _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_y_[b0]), max_y),
+                                             _mm_cmple_ps(min_y, _mm_loadu_ps(&box_max_y_[b0]))));
+    int m = _mm_movemask_ps(hit);
+    if (b0 <= a) m &= ~0u << (a + 1 - b0);
+    adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
+  }
+#else
+  for (int b = a + 1; b < np; ++b) {
+    const bool hit = !(box_min_x_[b] > box_max_x_[a]) & !(box_min_x_[a] > box_max_x_[b]) &
+                     !(box_min_y_[b] > box_max_y_[a]) & !(box_min_y_[a] > box_max_y_[b]);
+    if (hit) adj[b >> 6] |= uint64_t{1} << (b & 63);
+  }
+#endif
+}
+
+void CirclingFast::CandidateRow(int a) {
+  int* pairs = row_pairs_.data();  // sized np + 4 by Run; no calls in the loops
+  int num_pairs = 0;
+#if defined(__SSE2__)
+  // The overlapping footprints b > a of row a (a few percent of the row):
+  // overlap_[overlap_begin_[a], overlap_begin_[a + 1]), ascending; the flat
+  // list ends with three entries np (the all-NaN entry of pair_f_), so that
+  // the last block of four can be read whole.
+  const int* overlap = overlap_.data() + overlap_begin_[a];
+  const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
+  // Four of them at a time (gathered from pair_f_ and transposed):
   // PairMayHaveCircle's tests in float, each widened by a margin far above
   // the float rounding (relative 1e-7 of values ≤ (2 r_max + 2 p_max)²), so
-  // that a pair the exact tests accept is never dropped. ProcessPair repeats
-  // the exact tests.
+  // that a pair the exact tests accept is never dropped, and then eq. (5)
+  // (below). ProcessPair repeats the exact tests.
   const CirclingOptions& o = options_;
   const Prepared& pa = prepared_[a];
   const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
   const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
-  const float tol_t = static_cast<float>(1e-4 + 4e-6 * span * span * (1.0 + inv_max));
+  // The window test t_lo < t < t_hi is widened per pair by
+  //   (4e-6 (M + 1) + 2 δc (1 + d²) + 2 δc) (1 + 1/(2 (r_min + p_min))),
+  // M = z_i² + z_j² + d² bounding the terms of A, δc = coord_tol_: the
+  // relative part is ~60× the float rounding of the few operations on
+  // values ≤ M, the absolute part covers the coordinates' rounding in d², t
+  // (≤ 2 d δc + …, 2 d ≤ 1 + d²); the factor covers t itself and the
+  // numerators of t_lo, t_hi scaled by 1/(2 (z_i + p)). Pairs with
+  // |z_i − z_j| ≈ d have windows far narrower than a fixed tolerance.
+  const float inv_factor = static_cast<float>(1.0 + inv_max);
+  const __m128 tol_rel = _mm_set1_ps(4e-6f * inv_factor);
+  const __m128 tol_abs =
+      _mm_set1_ps(static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6));
+  const __m128 tol_d2 = _mm_set1_ps(static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max)));
   const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
-  const __m128 min_x = _mm_set1_ps(box_min_x_[a]), max_x = _mm_set1_ps(box_max_x_[a]);
-  const __m128 min_y = _mm_set1_ps(box_min_y_[a]), max_y = _mm_set1_ps(box_max_y_[a]);
-  const __m128 ox = _mm_set1_ps(ox_[a]), oy = _mm_set1_ps(oy_[a]);
-  const __m128 zi = _mm_set1_ps(z_[a]), zzi = _mm_set1_ps(zz_[a]);
+  // Eq. (5) in float: R_f = num_f / den_f of eq. (3) (num = A − 2 z_i t,
+  // den = 2 (t + B)) and the centre o_i + (z_i + R_f) u against the widened
+  // beam j's edge normals n± (Prepare). With |num_f − num| ≤ δn and
+  // |den_f − den| ≤ δd (the margins above), R_f − R = (num_f − num)/den_f
+  // + R (den − den_f)/den_f, so |R_f − R| ≤ (δn + p_max δd)/den_f for an
+  // accepted R < p_max: the centre moves by at most that, plus tol_m for the
+  // rounding of the coordinates and of n±·(centre − o_j). A pair is kept
+  // when some segment passes the interval test and n±·(centre − o_j) ≥
+  // −(tol_m + (δn + p_max δd)/den_f), or when den_f ≤ 10 δd (then den_f
+  // says nothing; an accepted R needs den > 0).
+  const double delta_num = 1e-4 + 4e-6 * span * span;
+  const double delta_den = 1e-4 + 4e-6 * span;
+  const __m128 r_err = _mm_set1_ps(static_cast<float>(delta_num + o.p_max_m * delta_den));
+  const __m128 min_den = _mm_set1_ps(static_cast<float>(10.0 * delta_den));
+  const __m128 two = _mm_set1_ps(2.0f);
+  const float* fa = &pair_f_[kPairFloats * static_cast<size_t>(a)];
+  const __m128 ox = _mm_set1_ps(fa[0]), oy = _mm_set1_ps(fa[1]);
+  const __m128 zi = _mm_set1_ps(fa[2]), zzi = _mm_set1_ps(fa[3]);
   const __m128 inv_pmin = _mm_set1_ps(static_cast<float>(pa.inv_2_pmin));
   const __m128 inv_pmax = _mm_set1_ps(static_cast<float>(pa.inv_2_pmax));
   const __m128 two_pmin = _mm_set1_ps(static_cast<float>(2.0 * o.p_min_m));
@@ -245,7 +345,7 @@ void CirclingFast::FillRow(int a) {
   const __m128 minb2 = _mm_set1_ps(static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
                                                       std::max(0.0, o.min_baseline_m - tol_m)));
   const __m128 reach0 = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m + tol_m));
-  const __m128 tol_m4 = _mm_set1_ps(tol_m), tol_t4 = _mm_set1_ps(tol_t);
+  const __m128 tol_m4 = _mm_set1_ps(tol_m);
   const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
   const __m128 zero = _mm_setzero_ps();
   // The first four segment directions in registers (fewer segments repeat
@@ -257,78 +357,127 @@ void CirclingFast::FillRow(int a) {
     ux[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_x_[d] : nan);
     uy[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_y_[d] : nan);
   }
-#if defined(SALIENT_CIRCLING_AVX)
-  if (HasAvx()) {
-    BoxRowAvx(box_min_x_.data(), box_max_x_.data(), box_min_y_.data(), box_max_y_.data(),
-              box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, words_, adj);
-  } else
-#endif
-    for (int b0 = (a + 1) & ~3; b0 < np; b0 += 4) {
-      const __m128 hit = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_x_[b0]), max_x),
-                                               _mm_cmple_ps(min_x, _mm_loadu_ps(&box_max_x_[b0]))),
-                                    _mm_and_ps(_mm_cmple_ps(_mm_loadu_ps(&box_min_y_[b0]), max_y),
-                                               _mm_cmple_ps(min_y, _mm_loadu_ps(&box_max_y_[b0]))));
-      int m = _mm_movemask_ps(hit);
-      if (b0 <= a) m &= ~0u << (a + 1 - b0);
-      adj[b0 >> 6] |= static_cast<uint64_t>(m) << (b0 & 63);
+  const int np = static_cast<int>(prepared_.size());
+  // Stage 1, on all overlapping pairs: eq. (3)'s radius window and the
+  // distance bounds.
+  for (int q0 = 0; q0 < num_overlap; q0 += 4) {
+    __m128 bx = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0])]);
+    __m128 by = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 1])]);
+    __m128 zj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 2])]);
+    __m128 zzj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 3])]);
+    _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
+    const __m128 dx = _mm_sub_ps(bx, ox);
+    const __m128 dy = _mm_sub_ps(by, oy);
+    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
+    const __m128 B = _mm_sub_ps(zj, zi);
+    const __m128 tol_t4 =
+        _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
+                   _mm_mul_ps(tol_d2, d2));
+    const __m128 t_hi =
+        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+    const __m128 t_lo =
+        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                   tol_t4);
+    __m128 any = zero;
+    for (int s = 0; s < 4; ++s) {
+      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
+      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
     }
-  // Then the pre-test on the blocks of four with some overlap (nonzero
-  // nibbles of the row).
-  for (int word = (a + 1) >> 6; word < words_; ++word) {
-    const uint64_t w = adj[word];
-    uint64_t nz = (w | (w >> 1) | (w >> 2) | (w >> 3)) & 0x1111111111111111ull;
-    while (nz != 0) {
-      const int shift = __builtin_ctzll(nz);
-      nz &= nz - 1;
-      const int b0 = (word << 6) + shift;
-      const int m = static_cast<int>((w >> shift) & 15);
-      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&ox_[b0]), ox);
-      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(&oy_[b0]), oy);
-      const __m128 zj = _mm_loadu_ps(&z_[b0]);
-      const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-      const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, _mm_loadu_ps(&zz_[b0])), d2);
-      const __m128 B = _mm_sub_ps(zj, zi);
-      const __m128 t_hi =
-          _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
-      const __m128 t_lo =
-          _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
-                                _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
-                     tol_t4);
-      __m128 any = zero;
-      for (int s = 0; s < 4; ++s) {
-        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
-        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
-      }
-      for (int s = 4; s < pa.num_segments; ++s) {
-        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
-                                    _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
-        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
-      }
-      // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
-      const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
-      const __m128 bad_dz =
-          _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
-      const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
-      const __m128 ok = _mm_andnot_ps(
-          _mm_or_ps(bad_dz,
-                    _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
-          any);
-      cand[word] |= static_cast<uint64_t>(m & _mm_movemask_ps(ok)) << shift;
+    for (int s = 4; s < pa.num_segments; ++s) {
+      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
+                                  _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
+      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+    }
+    // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
+    const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
+    const __m128 bad_dz = _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
+    const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
+    const __m128 ok = _mm_andnot_ps(
+        _mm_or_ps(bad_dz,
+                  _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
+        any);
+    // Branch-free compaction of the passing lanes (positions in overlap_);
+    // lanes past the row's end belong to the next row and are masked off.
+    const int valid = num_overlap - q0 >= 4 ? 15 : (1 << (num_overlap - q0)) - 1;
+    const int m = _mm_movemask_ps(ok) & valid;
+    for (int l = 0; l < 4; ++l) {
+      pairs[num_pairs] = overlap_begin_[a] + q0 + l;
+      num_pairs += (m >> l) & 1;
+    }
+  }
+  // Stage 2, on the survivors (about a quarter), four at a time, compacted
+  // in place: some segment passes the radius window and eq. (5).
+  const int num_stage1 = num_pairs;
+  for (int l = 0; l < 3; ++l) pairs[num_stage1 + l] = overlap_begin_[np];  // NaN entry
+  num_pairs = 0;
+  for (int q0 = 0; q0 < num_stage1; q0 += 4) {
+    int pos[4];
+    for (int l = 0; l < 4; ++l) pos[l] = pairs[q0 + l];
+    const float* f0 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[0]])];
+    const float* f1 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[1]])];
+    const float* f2 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[2]])];
+    const float* f3 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[3]])];
+    __m128 bx = _mm_loadu_ps(f0), by = _mm_loadu_ps(f1);
+    __m128 zj = _mm_loadu_ps(f2), zzj = _mm_loadu_ps(f3);
+    _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
+    __m128 npx = _mm_loadu_ps(f0 + 4), npy = _mm_loadu_ps(f1 + 4);
+    __m128 nmx = _mm_loadu_ps(f2 + 4), nmy = _mm_loadu_ps(f3 + 4);
+    _MM_TRANSPOSE4_PS(npx, npy, nmx, nmy);  // rows (n+, n−) -> columns
+    const __m128 dx = _mm_sub_ps(bx, ox);
+    const __m128 dy = _mm_sub_ps(by, oy);
+    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
+    const __m128 B = _mm_sub_ps(zj, zi);
+    const __m128 tol_t4 =
+        _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
+                   _mm_mul_ps(tol_d2, d2));
+    const __m128 t_hi =
+        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+    const __m128 t_lo =
+        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                   tol_t4);
+    // n±·(o_i − o_j), so that n±·(centre − o_j) = c± + (z_i + R) n±·u.
+    const __m128 cp = _mm_sub_ps(zero, _mm_add_ps(_mm_mul_ps(npx, dx), _mm_mul_ps(npy, dy)));
+    const __m128 cm = _mm_sub_ps(zero, _mm_add_ps(_mm_mul_ps(nmx, dx), _mm_mul_ps(nmy, dy)));
+    __m128 any = zero;
+    for (int s = 0; s < pa.num_segments; ++s) {
+      const __m128 sx = _mm_set1_ps(dir_x_[pa.dir_begin + s]);
+      const __m128 sy = _mm_set1_ps(dir_y_[pa.dir_begin + s]);
+      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, sx), _mm_mul_ps(dy, sy));
+      const __m128 in_window = _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi));
+      const __m128 den = _mm_mul_ps(two, _mm_add_ps(t, B));
+      const __m128 num = _mm_sub_ps(A, _mm_mul_ps(_mm_mul_ps(two, zi), t));
+      const __m128 reach_c = _mm_add_ps(zi, _mm_div_ps(num, den));  // z_i + R_f
+      const __m128 lim = _mm_sub_ps(zero, _mm_add_ps(tol_m4, _mm_div_ps(r_err, den)));
+      const __m128 fp =
+          _mm_add_ps(cp, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(npx, sx), _mm_mul_ps(npy, sy))));
+      const __m128 fm =
+          _mm_add_ps(cm, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(nmx, sx), _mm_mul_ps(nmy, sy))));
+      const __m128 in_beam = _mm_or_ps(_mm_cmple_ps(den, min_den),
+                                       _mm_and_ps(_mm_cmpge_ps(fp, lim), _mm_cmpge_ps(fm, lim)));
+      any = _mm_or_ps(any, _mm_and_ps(in_window, in_beam));
+    }
+    const int valid = num_stage1 - q0 >= 4 ? 15 : (1 << (num_stage1 - q0)) - 1;
+    const int m = _mm_movemask_ps(any) & valid;
+    for (int l = 0; l < 4; ++l) {
+      pairs[num_pairs] = pos[l];
+      num_pairs += (m >> l) & 1;
     }
   }
 #else
-  for (int b = a + 1; b < np; ++b) {
-    const bool hit = !(box_min_x_[b] > box_max_x_[a]) & !(box_min_x_[a] > box_max_x_[b]) &
-                     !(box_min_y_[b] > box_max_y_[a]) & !(box_min_y_[a] > box_max_y_[b]);
-    if (!hit) continue;
-    const uint64_t bit = uint64_t{1} << (b & 63);
-    adj[b >> 6] |= bit;
-    if (PairMayHaveCircle(a, b)) cand[b >> 6] |= bit;
+  for (int q = overlap_begin_[a]; q < overlap_begin_[a + 1]; ++q) {
+    pairs[num_pairs] = q;
+    num_pairs += PairMayHaveCircle(a, overlap_[q]);
   }
 #endif
+  num_row_pairs_ = num_pairs;
 }
 
-void CirclingFast::ProcessPair(int a, int b, CircleCloud* out) {
+void CirclingFast::ProcessPair(int a, int pos, CircleCloud* out) {
+  const int b = overlap_[pos];
   const CirclingOptions& o = options_;
   const Prepared& pi = prepared_[a];
   const Prepared& pj = prepared_[b];
@@ -405,8 +554,8 @@ void CirclingFast::ProcessPair(int a, int b, CircleCloud* out) {
       }
       CircleHypothesis c;
       c.confirm_begin = static_cast<int>(out->confirmers.size());
-      for (int q = 0; q < num_cand; ++q) {
-        const Prepared& pk = prepared_[third_[q]];
+      for (int c3 = 0; c3 < num_cand; ++c3) {
+        const Prepared& pk = prepared_[third_[c3]];
         const Vec2 v = center - pk.origin;
         const double dist = std::sqrt(v.squaredNorm());
         if (!(std::abs(dist - radius - pk.range_m) < o.sigma_m)) continue;
@@ -457,26 +606,33 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   const int np = static_cast<int>(prepared_.size());
   words_ = (np + 63) / 64;
   third_.resize(np);
+  row_pairs_.resize(np + 4);
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
-  candidates_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes
-  // overlap.
-  for (int a = 0; a < np; ++a) FillRow(a);
+  // overlap. All rows first: third footprints k > j come from rows i and j.
+  for (int a = 0; a < np; ++a) FillBoxRow(a);
+  // The rows as ascending lists (CSR).
+  overlap_.clear();
+  overlap_begin_.resize(np + 1);
+  for (int a = 0; a < np; ++a) {
+    overlap_begin_[a] = static_cast<int>(overlap_.size());
+    const uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
+    for (int word = (a + 1) >> 6; word < words_; ++word) {
+      for (uint64_t bits = adj[word]; bits != 0; bits &= bits - 1) {
+        overlap_.push_back((word << 6) + __builtin_ctzll(bits));
+      }
+    }
+  }
+  overlap_begin_[np] = static_cast<int>(overlap_.size());
+  overlap_.insert(overlap_.end(), 3, np);
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
   out.circles.reserve(last_circles_);
   out.confirmers.reserve(last_confirmers_);
   for (int a = 0; a < np; ++a) {
-    const uint64_t* row = candidates_.data() + static_cast<size_t>(a) * words_;
-    for (int word = (a + 1) >> 6; word < words_; ++word) {
-      uint64_t bits = row[word];
-      while (bits != 0) {
-        const int b = (word << 6) + __builtin_ctzll(bits);
-        bits &= bits - 1;
-        ProcessPair(a, b, &out);
-      }
-    }
+    CandidateRow(a);
+    for (int q = 0; q < num_row_pairs_; ++q) ProcessPair(a, row_pairs_[q], &out);
   }
   last_circles_ = out.circles.size();
   last_confirmers_ = out.confirmers.size();

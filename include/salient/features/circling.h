@@ -100,18 +100,24 @@ class CirclingFast {
     // Bounding box of the annular sector holding every circle centre this
     // footprint can take part in (first, second or confirming third).
     Vec2 box_min, box_max;
+    // Inward edge normals (n+, n−) of the beam widened for CandidateRow.
+    Eigen::Vector4d pretest_normals;
     int num_segments;
     int dir_begin;  // into dirs_
     int index;      // into the input vector
   };
   void Prepare(const std::vector<Footprint>& footprints);
-  // Circles of the ordered pair (i = prepared a, j = prepared b, a < b),
-  // appended to `out`.
-  void ProcessPair(int a, int b, CircleCloud* out);
+  // Circles of the ordered pair (i = prepared a, j = prepared b = overlap_[pos],
+  // a < b), appended to `out`.
+  void ProcessPair(int a, int pos, CircleCloud* out);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
-  // Fills row a of adjacency_ and candidates_ (bits b > a).
-  void FillRow(int a);
+  // Fills row a of adjacency_ (bits b > a).
+  void FillBoxRow(int a);
+  // Sets row_pairs_[0, num_row_pairs_) to the positions in overlap_ of the
+  // footprints b > a overlapping a that pass PairMayHaveCircle's tests in
+  // float (conservative), ascending.
+  void CandidateRow(int a);
 
   CirclingOptions options_;
   std::vector<Prepared> prepared_;  // in input order
@@ -121,14 +127,20 @@ class CirclingFast {
   // per footprint (np²/8 bytes).
   int words_ = 0;
   std::vector<uint64_t> adjacency_;
-  std::vector<uint64_t> candidates_;  // pairs passing PairMayHaveCircle
-  std::vector<int> third_;            // third-footprint candidates of one circle
+  // The rows of adjacency_ as ascending lists: footprints b > a overlapping
+  // a are overlap_[overlap_begin_[a], overlap_begin_[a + 1]).
+  std::vector<int> overlap_;
+  std::vector<int> overlap_begin_;
+  std::vector<int> row_pairs_;  // CandidateRow's result (positions in overlap_)
+  int num_row_pairs_ = 0;
+  std::vector<int> third_;  // third-footprint candidates of one circle
   // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
   // filters: boxes rounded outwards, origins relative to the first prepared
   // footprint. They only reject pairs the exact tests would reject.
   std::vector<float> box_min_x_, box_max_x_, box_min_y_, box_max_y_;
-  std::vector<float> ox_, oy_, z_, zz_;
+  std::vector<float> pair_f_;         // (x, y, z, z², n+, n−) per footprint, origins relative
   std::vector<float> dir_x_, dir_y_;  // dirs_ as floats
+  double coord_tol_ = 0.0;            // error bound of pair_f_'s coordinate differences
   std::vector<Vec2> seg_rot_;         // Prepare's rotations (reused)
   size_t last_circles_ = 0;           // output sizes of the previous call (reserve)
   size_t last_confirmers_ = 0;
