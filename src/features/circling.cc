@@ -72,6 +72,22 @@ bool HasAvx() {
 }
 #endif
 
+// Writes base + the positions of the set bits of `bits`, ascending, to
+// out[n], out[n + 1], … and returns the new count. Four bits per round with
+// no branch per bit (the rounds' count is the only data-dependent branch):
+// up to three entries past the new count are written (garbage, not
+// counted), so `out` needs room for four more than the result.
+int AppendBits(uint64_t bits, int base, int* out, int n) {
+  do {
+    for (int r = 0; r < 4; ++r) {
+      out[n] = base + __builtin_ctzll(bits | (uint64_t{1} << 63));  // 63 once empty
+      n += bits != 0;
+      bits &= bits - 1;
+    }
+  } while (bits != 0);
+  return n;
+}
+
 bool InRange(const Footprint& f, const CirclingOptions& o) {
   return f.range_m > o.r_min_m && f.range_m < o.r_max_m;
 }
@@ -289,6 +305,7 @@ void CirclingFast::FillBoxRow(int a) {
 
 void CirclingFast::CandidateRow(int a) {
   int* pairs = row_pairs_.data();  // sized np + 4 by Run; no calls in the loops
+  uint64_t* masks = row_segments_.data();
   int num_pairs = 0;
 #if defined(__SSE2__)
   // The overlapping footprints b > a of row a (a few percent of the row):
@@ -334,7 +351,7 @@ void CirclingFast::CandidateRow(int a) {
   const double delta_den = 1e-4 + 4e-6 * span;
   const __m128 r_err = _mm_set1_ps(static_cast<float>(delta_num + o.p_max_m * delta_den));
   const __m128 min_den = _mm_set1_ps(static_cast<float>(10.0 * delta_den));
-  const __m128 two = _mm_set1_ps(2.0f);
+  const __m128 two = _mm_set1_ps(2.0f), one = _mm_set1_ps(1.0f);
   const float* fa = &pair_f_[kPairFloats * static_cast<size_t>(a)];
   const __m128 ox = _mm_set1_ps(fa[0]), oy = _mm_set1_ps(fa[1]);
   const __m128 zi = _mm_set1_ps(fa[2]), zzi = _mm_set1_ps(fa[3]);
@@ -415,6 +432,7 @@ void CirclingFast::CandidateRow(int a) {
   for (int q0 = 0; q0 < num_stage1; q0 += 4) {
     int pos[4];
     for (int l = 0; l < 4; ++l) pos[l] = pairs[q0 + l];
+    uint64_t seg[4] = {0, 0, 0, 0};
     const float* f0 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[0]])];
     const float* f1 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[1]])];
     const float* f2 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[2]])];
@@ -450,33 +468,43 @@ void CirclingFast::CandidateRow(int a) {
       const __m128 in_window = _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi));
       const __m128 den = _mm_mul_ps(two, _mm_add_ps(t, B));
       const __m128 num = _mm_sub_ps(A, _mm_mul_ps(_mm_mul_ps(two, zi), t));
-      const __m128 reach_c = _mm_add_ps(zi, _mm_div_ps(num, den));  // z_i + R_f
-      const __m128 lim = _mm_sub_ps(zero, _mm_add_ps(tol_m4, _mm_div_ps(r_err, den)));
+      // One division: R_f = num · (1/den) adds a rounding of 2^-23 |R_f|,
+      // far inside tol_m for an accepted R < p_max.
+      const __m128 inv_den = _mm_div_ps(one, den);
+      const __m128 reach_c = _mm_add_ps(zi, _mm_mul_ps(num, inv_den));  // z_i + R_f
+      const __m128 lim = _mm_sub_ps(zero, _mm_add_ps(tol_m4, _mm_mul_ps(r_err, inv_den)));
       const __m128 fp =
           _mm_add_ps(cp, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(npx, sx), _mm_mul_ps(npy, sy))));
       const __m128 fm =
           _mm_add_ps(cm, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(nmx, sx), _mm_mul_ps(nmy, sy))));
       const __m128 in_beam = _mm_or_ps(_mm_cmple_ps(den, min_den),
                                        _mm_and_ps(_mm_cmpge_ps(fp, lim), _mm_cmpge_ps(fm, lim)));
-      any = _mm_or_ps(any, _mm_and_ps(in_window, in_beam));
+      const __m128 pass = _mm_and_ps(in_window, in_beam);
+      any = _mm_or_ps(any, pass);
+      // Per lane, the segments (< 64) that may pass: ProcessPair tests only
+      // these.
+      const int ms = _mm_movemask_ps(pass);
+      for (int l = 0; l < 4; ++l) seg[l] |= static_cast<uint64_t>((ms >> l) & 1) << (s & 63);
     }
     const int valid = num_stage1 - q0 >= 4 ? 15 : (1 << (num_stage1 - q0)) - 1;
     const int m = _mm_movemask_ps(any) & valid;
     for (int l = 0; l < 4; ++l) {
       pairs[num_pairs] = pos[l];
+      masks[num_pairs] = pa.num_segments > 64 ? ~uint64_t{0} : seg[l];
       num_pairs += (m >> l) & 1;
     }
   }
 #else
   for (int q = overlap_begin_[a]; q < overlap_begin_[a + 1]; ++q) {
     pairs[num_pairs] = q;
+    masks[num_pairs] = ~uint64_t{0};
     num_pairs += PairMayHaveCircle(a, overlap_[q]);
   }
 #endif
   num_row_pairs_ = num_pairs;
 }
 
-void CirclingFast::ProcessPair(int a, int pos, CircleCloud* out) {
+void CirclingFast::ProcessPair(int a, int pos, uint64_t segments, CircleCloud* out) {
   const int b = overlap_[pos];
   const CirclingOptions& o = options_;
   const Prepared& pi = prepared_[a];
@@ -505,22 +533,19 @@ void CirclingFast::ProcessPair(int a, int pos, CircleCloud* out) {
   if (!(t_lo < t_hi)) return;
   const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
   const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
-  // Segments by chunks of 64: first the interval test of every segment
-  // into a mask (no branches), then the exact eq. (3) tests of the passing
-  // segments in order.
+  int* shared = shared_.data();
+  int num_shared = -1;  // not listed yet
+  // Segments by chunks of 64: those of `segments` (chunk 0) or all (later
+  // chunks), in order, each through the exact interval test and then eq. (3).
   for (int s0 = 0; s0 < pi.num_segments; s0 += 64) {
     const int s1 = std::min(pi.num_segments, s0 + 64);
-    uint64_t mask = 0;
-    double ts[64];
-    for (int s = s0; s < s1; ++s) {
-      const double t = delta.dot(dirs_[pi.dir_begin + s]);
-      ts[s - s0] = t;
-      mask |= static_cast<uint64_t>((t > t_lo) & (t < t_hi)) << (s - s0);
-    }
+    uint64_t mask = s0 == 0 ? segments : ~uint64_t{0};
+    if (s1 - s0 < 64) mask &= (uint64_t{1} << (s1 - s0)) - 1;
     while (mask != 0) {
       const int s = s0 + __builtin_ctzll(mask);
       mask &= mask - 1;
-      const double t = ts[s - s0];
+      const double t = delta.dot(dirs_[pi.dir_begin + s]);
+      if (!(t > t_lo && t < t_hi)) continue;
       const double den = 2.0 * (t + zj - zi);
       if (std::abs(den) < 2e-12) continue;
       const double num = zi * zi - zj * zj - 2.0 * zi * t + d2;
@@ -532,25 +557,29 @@ void CirclingFast::ProcessPair(int a, int pos, CircleCloud* out) {
       const double wa = w.dot(pj.axis);
       if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
       // Third footprints k > j: the centre lies in the sector boxes of i, j
-      // and k, so k overlaps both i and j (bit k of row_i & row_j). First the
-      // squared form of (i), without branches, then the exact tests.
-      int num_cand = 0;
-      const int w0 = (b + 1) >> 6;
-      for (int word = w0; word < words_; ++word) {
-        uint64_t bits = row_i[word] & row_j[word];
-        if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
-        while (bits != 0) {
-          const int k = (word << 6) + __builtin_ctzll(bits);
-          bits &= bits - 1;
-          const Prepared& pk = prepared_[k];
-          const Vec2 v = center - pk.origin;
-          // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
-          const double dist2 = v.squaredNorm();
-          const double lo = radius + pk.range_m - o.sigma_m;
-          const double hi = radius + pk.range_m + o.sigma_m;
-          third_[num_cand] = k;
-          num_cand += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+      // and k, so k overlaps both i and j (bit k of row_i & row_j), listed
+      // once per pair. First the squared form of (i), without branches, then
+      // the exact tests.
+      if (num_shared < 0) {
+        num_shared = 0;
+        const int w0 = (b + 1) >> 6;
+        for (int word = w0; word < words_; ++word) {
+          uint64_t bits = row_i[word] & row_j[word];
+          if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
+          num_shared = AppendBits(bits, word << 6, shared, num_shared);
         }
+      }
+      int num_cand = 0;
+      for (int q = 0; q < num_shared; ++q) {
+        const int k = shared[q];
+        const Prepared& pk = prepared_[k];
+        const Vec2 v = center - pk.origin;
+        // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
+        const double dist2 = v.squaredNorm();
+        const double lo = radius + pk.range_m - o.sigma_m;
+        const double hi = radius + pk.range_m + o.sigma_m;
+        third_[num_cand] = k;
+        num_cand += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
       }
       CircleHypothesis c;
       c.confirm_begin = static_cast<int>(out->confirmers.size());
@@ -606,23 +635,27 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   const int np = static_cast<int>(prepared_.size());
   words_ = (np + 63) / 64;
   third_.resize(np);
+  shared_.resize(np + 4);
   row_pairs_.resize(np + 4);
+  row_segments_.resize(np + 4);
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes
   // overlap. All rows first: third footprints k > j come from rows i and j.
   for (int a = 0; a < np; ++a) FillBoxRow(a);
   // The rows as ascending lists (CSR).
-  overlap_.clear();
+  int num_overlap = 0;
   overlap_begin_.resize(np + 1);
   for (int a = 0; a < np; ++a) {
-    overlap_begin_[a] = static_cast<int>(overlap_.size());
+    if (static_cast<size_t>(num_overlap + np + 4) > overlap_.size()) {
+      overlap_.resize(2 * overlap_.size() + np + 4);
+    }
+    overlap_begin_[a] = num_overlap;
     const uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
     for (int word = (a + 1) >> 6; word < words_; ++word) {
-      for (uint64_t bits = adj[word]; bits != 0; bits &= bits - 1) {
-        overlap_.push_back((word << 6) + __builtin_ctzll(bits));
-      }
+      num_overlap = AppendBits(adj[word], word << 6, overlap_.data(), num_overlap);
     }
   }
+  overlap_.resize(num_overlap);
   overlap_begin_[np] = static_cast<int>(overlap_.size());
   overlap_.insert(overlap_.end(), 3, np);
   // Pairs (i < j) in input order, segments ascending: circles come out in
@@ -632,7 +665,7 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   out.confirmers.reserve(last_confirmers_);
   for (int a = 0; a < np; ++a) {
     CandidateRow(a);
-    for (int q = 0; q < num_row_pairs_; ++q) ProcessPair(a, row_pairs_[q], &out);
+    for (int q = 0; q < num_row_pairs_; ++q) ProcessPair(a, row_pairs_[q], row_segments_[q], &out);
   }
   last_circles_ = out.circles.size();
   last_confirmers_ = out.confirmers.size();

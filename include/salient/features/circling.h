@@ -109,7 +109,9 @@ class CirclingFast {
   void Prepare(const std::vector<Footprint>& footprints);
   // Circles of the ordered pair (i = prepared a, j = prepared b = overlap_[pos],
   // a < b), appended to `out`.
-  void ProcessPair(int a, int pos, CircleCloud* out);
+  // Only the segments s < 64 whose bit is set in `segments` are tried (a
+  // superset of those with circles); segments ≥ 64 all.
+  void ProcessPair(int a, int pos, uint64_t segments, CircleCloud* out);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
@@ -131,9 +133,11 @@ class CirclingFast {
   // a are overlap_[overlap_begin_[a], overlap_begin_[a + 1]).
   std::vector<int> overlap_;
   std::vector<int> overlap_begin_;
-  std::vector<int> row_pairs_;  // CandidateRow's result (positions in overlap_)
+  std::vector<uint64_t> row_segments_;  // their segments that may pass
+  std::vector<int> row_pairs_;          // CandidateRow's result (positions in overlap_)
   int num_row_pairs_ = 0;
-  std::vector<int> third_;  // third-footprint candidates of one circle
+  std::vector<int> third_;   // third-footprint candidates of one circle
+  std::vector<int> shared_;  // k > j overlapping i and j (one pair)
   // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
   // filters: boxes rounded outwards, origins relative to the first prepared
   // footprint. They only reject pairs the exact tests would reject.
