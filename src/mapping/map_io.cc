@@ -14,9 +14,24 @@
 
 namespace salient {
 
+void WriteOctomapBinaryStream(std::ostream& os, const octomap::OcTree& tree) {
+  // The header of AbstractOccupancyOcTree::writeBinaryConst, byte for byte,
+  // then its data: Debian's liboctomap is built with debug output on, and
+  // writeBinaryConst prints " done." to stderr after every file (three
+  // stray lines in every `salient survey -q`).
+  os << "# Octomap OcTree binary file\n"
+     << "# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+     << "id " << tree.getTreeType() << "\n"
+     << "size " << tree.size() << "\n"
+     << "res " << tree.getResolution() << "\n"
+     << "data\n";
+  tree.writeBinaryData(os);
+}
+
 void WriteOctomapBinary(const std::string& bt_path, const octomap::OcTree& tree) {
   WriteStreamAtomic(bt_path, [&](std::ostream& os) {
-    if (!tree.writeBinaryConst(os)) throw InputError(bt_path, 0, "", "octomap binary write failed");
+    WriteOctomapBinaryStream(os, tree);
+    if (!os.good()) throw InputError(bt_path, 0, "", "octomap binary write failed");
   });
 }
 

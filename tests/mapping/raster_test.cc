@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "salient/mapping/grid_frame.h"
 #include "salient/mapping/map_io.h"
@@ -179,6 +180,11 @@ TEST(OctomapExport, BtAndOtReadBack) {
     EXPECT_EQ(bt.isNodeOccupied(b), tree.isNodeOccupied(*it));
   }
   EXPECT_GT(checked, 100);
+  // Same bytes as octomap's own writer (which also prints " done.").
+  std::ostringstream ours, theirs;
+  WriteOctomapBinaryStream(ours, tree);
+  ASSERT_TRUE(tree.writeBinaryConst(theirs));
+  EXPECT_EQ(ours.str(), theirs.str());
 }
 
 TEST(ScoreOccupancy, HandMadeCase) {

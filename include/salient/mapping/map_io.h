@@ -8,6 +8,7 @@
 #include <octomap/OcTree.h>
 
 #include <opencv2/core.hpp>
+#include <ostream>
 #include <string>
 
 #include "salient/mapping/grid_frame.h"
@@ -17,6 +18,9 @@ namespace salient {
 // Writes `tree` atomically as .bt (writeBinaryConst: the tree is not pruned
 // or thresholded in place) and as .ot. Throws InputError when unwritable.
 void WriteOctomapBinary(const std::string& bt_path, const octomap::OcTree& tree);
+// The .bt bytes of `tree` (identical to octomap's writeBinaryConst, without
+// the line it prints to stderr).
+void WriteOctomapBinaryStream(std::ostream& os, const octomap::OcTree& tree);
 void WriteOctomapFull(const std::string& ot_path, const octomap::OcTree& tree);
 
 struct MapServerMap {
