@@ -124,6 +124,22 @@ class Parser {
       if (m["curve_step_s"]) st.curve_step_s = Positive(m["curve_step_s"], "metrics.curve_step_s");
     }
 
+    // The grid is a product: cap it before expanding it (a typo such as
+    // seeds: {count: 1000000} times a sensor grid would otherwise try to
+    // build billions of run specs).
+    const double grid = static_cast<double>(sweep.maps.size()) * sweep.strategies.size() *
+                        sweep.sensors.size() * sweep.seeds.size();
+    const YAML::Node extra = root["runs"];
+    const double listed = extra && extra.IsSequence() ? static_cast<double>(extra.size()) : 0.0;
+    if (grid + listed > kMaxRuns) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    "the sweep expands to %.0f runs (%zu maps x %zu strategies x %zu sensor "
+                    "settings x %zu seeds + %.0f listed), more than %d",
+                    grid + listed, sweep.maps.size(), sweep.strategies.size(), sweep.sensors.size(),
+                    sweep.seeds.size(), listed, kMaxRuns);
+      Fail(root, "", buf);
+    }
     std::set<std::string> hashes;
     auto add = [&](RunSpec run) {
       if (!hashes.insert(run.config_hash).second) return;

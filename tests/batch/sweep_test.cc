@@ -200,6 +200,10 @@ TEST(SweepTest, RejectsBadInputWithFileLineAndKey) {
   EXPECT_THAT(ErrorOf("salient_sweep: 1\nmaps: [l_room.yaml]\n"
                       "strategies: [{manual: {name: m, cylinders: [[1, 2]]}}]\n"),
               ::testing::HasSubstr("[x, y, radius]"));
+  // 2 strategies × 2 beams × 30000 seeds = 120000 > kMaxRuns, refused before expansion.
+  EXPECT_THAT(ErrorOf("salient_sweep: 1\nmaps: [l_room.yaml]\nstrategies: [none, {random: 1}]\n"
+                      "sensors: {beam_width_deg: [20, 30]}\nseeds: {count: 30000}\n"),
+              ::testing::HasSubstr("expands to 120000 runs"));
 }
 
 TEST(SelectRunsTest, ShardsPartitionTheManifest) {

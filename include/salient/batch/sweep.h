@@ -120,6 +120,10 @@ struct Sweep {
   std::vector<RunSpec> runs;  // the manifest
 };
 
+// A sweep expands to at most this many runs (grid plus listed runs); more is
+// an input error, reported before anything is expanded.
+constexpr int kMaxRuns = 100000;
+
 // Parses a sweep document (`file` names it in errors and anchors relative
 // paths) and expands it. Throws InputError with file:line: key on bad input;
 // unreadable maps are not an error here (their runs fail when executed).
