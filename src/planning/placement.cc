@@ -603,17 +603,4 @@ PlacementResult PlacementOptimizer::WeakAreaCentroids(const std::vector<WeakArea
   return Finish("weak_area_centroids", limit, chosen);
 }
 
-FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Vec2>& centers, double radius_m,
-                        const std::string& prefix) {
-  FloorPlan out = plan;
-  for (size_t i = 0; i < centers.size(); ++i) {
-    CylinderObject c;
-    c.name = prefix + std::to_string(i + 1);
-    c.circle.center = centers[i];
-    c.circle.radius_m = radius_m;
-    out.cylinders.push_back(c);
-  }
-  return out;
-}
-
 }  // namespace salient

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "salient/io/error.h"
+#include "salient/planning/verification.h"
 #include "salient/sim/random.h"
 #include "salient/world/plan_validation.h"
 #include "salient/world/scene.h"
@@ -96,9 +97,10 @@ TEST(PlacementTest, CandidatesRespectClearanceKeepOutSpacingAndRoute) {
   const PlacementResult r = opt.Optimize(4);
   ASSERT_EQ(r.positions.size(), 4u);
   EXPECT_EQ(opt.CheckSet(r.candidates), "");
-  const FloorPlan with = WithCylinders(plan, r.positions, o.cylinder_radius_m);
+  std::vector<Circle> placed;
+  for (const Vec2& p : r.positions) placed.push_back({p, o.cylinder_radius_m});
+  const FloorPlan with = WithCylinders(plan, placed);
   ASSERT_EQ(with.cylinders.size(), 4u);
-  EXPECT_EQ(with.cylinders[0].name, "placed_1");
   EXPECT_TRUE(FindPlanProblems(with, PlanValidationOptions{}).empty());
   for (size_t i = 0; i < r.positions.size(); ++i) {
     for (size_t j = i + 1; j < r.positions.size(); ++j) {
@@ -130,7 +132,7 @@ TEST(PlacementTest, CylinderThatWouldCloseTheDoorIsRejected) {
   const PlacementOptimizer opt(scene, field, o);
   ASSERT_FALSE(opt.candidates().empty());
   auto right_room_reachable = [&](const Vec2& q) {
-    const FloorPlan with = WithCylinders(plan, {q}, o.cylinder_radius_m);
+    const FloorPlan with = WithCylinders(plan, {{q, o.cylinder_radius_m}});
     const FieldGrid g = PlanFieldGrid(with, 0.05, 0.2);
     const cv::Mat area = OperatingArea(with, g, with.RobotRadius());
     int r, c;

@@ -194,11 +194,6 @@ class PlacementOptimizer {
   PlacementObjective base_objective_;
 };
 
-// Returns `plan` with cylinders of `radius_m` added at `centers`, named
-// "<prefix>1", "<prefix>2", ... (for verification reruns).
-FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Vec2>& centers, double radius_m,
-                        const std::string& prefix = "placed_");
-
 }  // namespace salient
 
 #endif  // SALIENT_PLANNING_PLACEMENT_H_
