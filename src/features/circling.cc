@@ -33,7 +33,7 @@ constexpr double kBeamPretestRad = 1e-3;
 // Float conversions moved outwards by far more than the conversion's
 // rounding (≤ 2^-24 |x|): the float boxes contain the double ones.
 // Floats per footprint in CirclingFast's pair_f_.
-constexpr int kPairFloats = 8;
+constexpr int kPairFloats = 12;
 
 float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::abs(x))); }
 float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
@@ -64,6 +64,93 @@ __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* m
     if (word == first >> 6) bits &= ~uint64_t{0} << (first & 63);
     adj[word] = bits;
   }
+}
+
+// Stage 1 of CandidateRow (see there) for one row, eight footprints at a
+// time: the same float operations as the SSE loop lane by lane, so the same
+// pairs pass.
+struct Stage1Row {
+  float ox, oy, zi, zzi;           // footprint a (pair_f_)
+  float inv_pmin, inv_pmax;        // 1 / (2 (z_a + p_min)), 1 / (2 (z_a + p_max))
+  float two_pmin, two_pmax;        // 2 p_min, 2 p_max
+  float minb2, reach0, tol_m;      // distance bounds
+  float tol_abs, tol_rel, tol_d2;  // window tolerance
+  const float *ux, *uy;            // segment directions of a
+  int num_segments;
+};
+
+// Appends to pairs[num_pairs…] the positions first_pos + q of the passing
+// overlap[q], q < num_overlap; returns the new count.
+__attribute__((target("avx"))) int Stage1Avx(const Stage1Row& r, const float* pair_f, int floats,
+                                             const int* overlap, int num_overlap, int first_pos,
+                                             int* pairs, int num_pairs) {
+  const __m256 ox = _mm256_set1_ps(r.ox), oy = _mm256_set1_ps(r.oy);
+  const __m256 zi = _mm256_set1_ps(r.zi), zzi = _mm256_set1_ps(r.zzi);
+  const __m256 inv_pmin = _mm256_set1_ps(r.inv_pmin), inv_pmax = _mm256_set1_ps(r.inv_pmax);
+  const __m256 two_pmin = _mm256_set1_ps(r.two_pmin), two_pmax = _mm256_set1_ps(r.two_pmax);
+  const __m256 minb2 = _mm256_set1_ps(r.minb2), reach0 = _mm256_set1_ps(r.reach0);
+  const __m256 tol_m = _mm256_set1_ps(r.tol_m), tol_abs = _mm256_set1_ps(r.tol_abs);
+  const __m256 tol_rel = _mm256_set1_ps(r.tol_rel), tol_d2 = _mm256_set1_ps(r.tol_d2);
+  const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  const __m256 zero = _mm256_setzero_ps();
+  for (int q0 = 0; q0 < num_overlap; q0 += 8) {
+    // Rows (x, y, z, z²) of lanes l and l + 4 in the two halves, transposed.
+    __m256 r0 =
+        _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0])),
+                             _mm_loadu_ps(pair_f + floats * overlap[q0 + 4]), 1);
+    __m256 r1 = _mm256_insertf128_ps(
+        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 1])),
+        _mm_loadu_ps(pair_f + floats * overlap[q0 + 5]), 1);
+    __m256 r2 = _mm256_insertf128_ps(
+        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 2])),
+        _mm_loadu_ps(pair_f + floats * overlap[q0 + 6]), 1);
+    __m256 r3 = _mm256_insertf128_ps(
+        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 3])),
+        _mm_loadu_ps(pair_f + floats * overlap[q0 + 7]), 1);
+    const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+    const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+    const __m256 bx = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+    const __m256 by = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m256 zj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+    const __m256 zzj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m256 dx = _mm256_sub_ps(bx, ox);
+    const __m256 dy = _mm256_sub_ps(by, oy);
+    const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+    const __m256 A = _mm256_add_ps(_mm256_sub_ps(zzi, zzj), d2);
+    const __m256 B = _mm256_sub_ps(zj, zi);
+    const __m256 tol_t = _mm256_add_ps(
+        _mm256_add_ps(tol_abs, _mm256_mul_ps(tol_rel, _mm256_add_ps(_mm256_add_ps(zzi, zzj), d2))),
+        _mm256_mul_ps(tol_d2, d2));
+    const __m256 t_hi =
+        _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+    const __m256 t_lo = _mm256_sub_ps(
+        _mm256_max_ps(_mm256_sub_ps(zero, B),
+                      _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmax, B)), inv_pmax)),
+        tol_t);
+    __m256 any = zero;
+    for (int s = 0; s < r.num_segments; ++s) {
+      const __m256 t = _mm256_add_ps(_mm256_mul_ps(dx, _mm256_set1_ps(r.ux[s])),
+                                     _mm256_mul_ps(dy, _mm256_set1_ps(r.uy[s])));
+      any = _mm256_or_ps(any, _mm256_and_ps(_mm256_cmp_ps(t, t_lo, _CMP_GT_OQ),
+                                            _mm256_cmp_ps(t, t_hi, _CMP_LT_OQ)));
+    }
+    const __m256 dz = _mm256_sub_ps(_mm256_and_ps(B, abs_mask), tol_m);
+    const __m256 bad_dz = _mm256_and_ps(_mm256_cmp_ps(dz, zero, _CMP_GT_OQ),
+                                        _mm256_cmp_ps(_mm256_mul_ps(dz, dz), d2, _CMP_GT_OQ));
+    const __m256 reach = _mm256_add_ps(_mm256_add_ps(zi, zj), reach0);
+    const __m256 ok = _mm256_andnot_ps(
+        _mm256_or_ps(bad_dz,
+                     _mm256_or_ps(_mm256_cmp_ps(d2, minb2, _CMP_LT_OQ),
+                                  _mm256_cmp_ps(d2, _mm256_mul_ps(reach, reach), _CMP_GT_OQ))),
+        any);
+    const int valid = num_overlap - q0 >= 8 ? 255 : (1 << (num_overlap - q0)) - 1;
+    const int m = _mm256_movemask_ps(ok) & valid;
+    for (int l = 0; l < 8; ++l) {
+      pairs[num_pairs] = first_pos + q0 + l;
+      num_pairs += (m >> l) & 1;
+    }
+  }
+  return num_pairs;
 }
 
 bool HasAvx() {
@@ -201,24 +288,27 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     // z + p_max + σ], |φ − axis| ≤ β/2 (as first, second or third footprint).
     const double r_in = std::max(0.0, f.range_m + inner_pad);
     const double r_out = f.range_m + outer_pad;
-    const Vec2 e1(p.axis.x() * edge_rot.x() - p.axis.y() * edge_rot.y(),
-                  p.axis.x() * edge_rot.y() + p.axis.y() * edge_rot.x());
-    const Vec2 e2(p.axis.x() * edge_rot.x() + p.axis.y() * edge_rot.y(),
-                  -p.axis.x() * edge_rot.y() + p.axis.y() * edge_rot.x());
-    Vec2 lo = (f.origin + r_in * e1).cwiseMin(f.origin + r_out * e1);
-    Vec2 hi = (f.origin + r_in * e1).cwiseMax(f.origin + r_out * e1);
-    for (const Vec2& q : {Vec2(f.origin + r_in * e2), Vec2(f.origin + r_out * e2)}) {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
+    // (In scalars: Eigen 2-vectors built from two scalars here stalled on
+    // store forwarding.)
+    const double ax = p.axis.x(), ay = p.axis.y();
+    const double ex = edge_rot.x(), ey = edge_rot.y();
+    const double e1x = ax * ex - ay * ey, e1y = ax * ey + ay * ex;   // axis + edge
+    const double e2x = ax * ex + ay * ey, e2y = -ax * ey + ay * ex;  // axis − edge
+    const double ox = f.origin.x(), oy = f.origin.y();
+    const double c1x = ox + r_in * e1x, c1y = oy + r_in * e1y;
+    const double c2x = ox + r_out * e1x, c2y = oy + r_out * e1y;
+    const double c3x = ox + r_in * e2x, c3y = oy + r_in * e2y;
+    const double c4x = ox + r_out * e2x, c4y = oy + r_out * e2y;
+    double lo_x = std::min({c1x, c2x, c3x, c4x}), hi_x = std::max({c1x, c2x, c3x, c4x});
+    double lo_y = std::min({c1y, c2y, c3y, c4y}), hi_y = std::max({c1y, c2y, c3y, c4y});
     // Extreme points of the outer arc in the ±x, ±y directions it contains.
-    const double cos_edge = edge_rot.x();
-    if (p.axis.x() >= cos_edge) hi.x() = std::max(hi.x(), f.origin.x() + r_out);
-    if (-p.axis.x() >= cos_edge) lo.x() = std::min(lo.x(), f.origin.x() - r_out);
-    if (p.axis.y() >= cos_edge) hi.y() = std::max(hi.y(), f.origin.y() + r_out);
-    if (-p.axis.y() >= cos_edge) lo.y() = std::min(lo.y(), f.origin.y() - r_out);
-    p.box_min = lo - Vec2::Constant(kAabbMarginM);
-    p.box_max = hi + Vec2::Constant(kAabbMarginM);
+    const double cos_edge = ex;
+    if (ax >= cos_edge) hi_x = std::max(hi_x, ox + r_out);
+    if (-ax >= cos_edge) lo_x = std::min(lo_x, ox - r_out);
+    if (ay >= cos_edge) hi_y = std::max(hi_y, oy + r_out);
+    if (-ay >= cos_edge) lo_y = std::min(lo_y, oy - r_out);
+    p.box_min = Vec2(lo_x - kAabbMarginM, lo_y - kAabbMarginM);
+    p.box_max = Vec2(hi_x + kAabbMarginM, hi_y + kAabbMarginM);
     p.index = idx;
     // Inward normals of the edges of beam j widened to β/2 + kBeamPretestRad,
     // n+ = (sin(θ + h), −cos(θ + h)) and n− = (−sin(θ − h), cos(θ − h)):
@@ -244,6 +334,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   // entry.
   pair_f_.assign(kPairFloats * static_cast<size_t>(np + 1),
                  std::numeric_limits<float>::quiet_NaN());
+  dir4_.assign(8 * static_cast<size_t>(np + 1), std::numeric_limits<float>::quiet_NaN());
+  int max_segments = 0;
   const Vec2 ref = np > 0 ? prepared_[0].origin : Vec2::Zero();
   double max_coord = 0.0;
   for (int a = 0; a < np; ++a) {
@@ -260,10 +352,20 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     f[2] = static_cast<float>(p.range_m);
     f[3] = static_cast<float>(p.range_m * p.range_m);
     for (int c = 0; c < 4; ++c) f[4 + c] = static_cast<float>(p.pretest_normals[c]);
+    f[8] = static_cast<float>(p.inv_2_pmin);
+    f[9] = static_cast<float>(p.inv_2_pmax);
+    f[10] = f[11] = 0.0f;
+    // Up to four segment directions (x then y), NaN past the last.
+    max_segments = std::max(max_segments, p.num_segments);
+    for (int s = 0; s < std::min(p.num_segments, 4); ++s) {
+      dir4_[8 * static_cast<size_t>(a) + s] = static_cast<float>(dirs_[p.dir_begin + s].x());
+      dir4_[8 * static_cast<size_t>(a) + 4 + s] = static_cast<float>(dirs_[p.dir_begin + s].y());
+    }
   }
   // Bound on the error of a float coordinate difference (≥ 16× the
   // rounding 2^-24 |x| of each coordinate).
   coord_tol_ = 1e-6 * (1.0 + max_coord);
+  eq5_pretest_ = max_segments <= 4;
   dir_x_.resize(dirs_.size());
   dir_y_.resize(dirs_.size());
   for (size_t d = 0; d < dirs_.size(); ++d) {
@@ -303,15 +405,15 @@ void CirclingFast::FillBoxRow(int a) {
 #endif
 }
 
-void CirclingFast::CandidateRow(int a) {
-  int* pairs = row_pairs_.data();  // sized np + 4 by Run; no calls in the loops
-  uint64_t* masks = row_segments_.data();
-  int num_pairs = 0;
+void CirclingFast::PairStage1(int a) {
+  int* pairs = cand_pos_.data();  // sized by Run; no calls in the loops
+  const int first_pair = num_cand_;
+  int num_pairs = num_cand_;
 #if defined(__SSE2__)
   // The overlapping footprints b > a of row a (a few percent of the row):
   // overlap_[overlap_begin_[a], overlap_begin_[a + 1]), ascending; the flat
-  // list ends with three entries np (the all-NaN entry of pair_f_), so that
-  // the last block of four can be read whole.
+  // list ends with seven entries np (the all-NaN entry of pair_f_), so that
+  // the last block of four or eight can be read whole.
   const int* overlap = overlap_.data() + overlap_begin_[a];
   const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
   // Four of them at a time (gathered from pair_f_ and transposed):
@@ -332,26 +434,13 @@ void CirclingFast::CandidateRow(int a) {
   // numerators of t_lo, t_hi scaled by 1/(2 (z_i + p)). Pairs with
   // |z_i − z_j| ≈ d have windows far narrower than a fixed tolerance.
   const float inv_factor = static_cast<float>(1.0 + inv_max);
-  const __m128 tol_rel = _mm_set1_ps(4e-6f * inv_factor);
-  const __m128 tol_abs =
-      _mm_set1_ps(static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6));
-  const __m128 tol_d2 = _mm_set1_ps(static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max)));
+  const float tol_rel_f = 4e-6f * inv_factor;
+  const float tol_abs_f = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
+  const float tol_d2_f = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
+  const __m128 tol_rel = _mm_set1_ps(tol_rel_f);
+  const __m128 tol_abs = _mm_set1_ps(tol_abs_f);
+  const __m128 tol_d2 = _mm_set1_ps(tol_d2_f);
   const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
-  // Eq. (5) in float: R_f = num_f / den_f of eq. (3) (num = A − 2 z_i t,
-  // den = 2 (t + B)) and the centre o_i + (z_i + R_f) u against the widened
-  // beam j's edge normals n± (Prepare). With |num_f − num| ≤ δn and
-  // |den_f − den| ≤ δd (the margins above), R_f − R = (num_f − num)/den_f
-  // + R (den − den_f)/den_f, so |R_f − R| ≤ (δn + p_max δd)/den_f for an
-  // accepted R < p_max: the centre moves by at most that, plus tol_m for the
-  // rounding of the coordinates and of n±·(centre − o_j). A pair is kept
-  // when some segment passes the interval test and n±·(centre − o_j) ≥
-  // −(tol_m + (δn + p_max δd)/den_f), or when den_f ≤ 10 δd (then den_f
-  // says nothing; an accepted R needs den > 0).
-  const double delta_num = 1e-4 + 4e-6 * span * span;
-  const double delta_den = 1e-4 + 4e-6 * span;
-  const __m128 r_err = _mm_set1_ps(static_cast<float>(delta_num + o.p_max_m * delta_den));
-  const __m128 min_den = _mm_set1_ps(static_cast<float>(10.0 * delta_den));
-  const __m128 two = _mm_set1_ps(2.0f), one = _mm_set1_ps(1.0f);
   const float* fa = &pair_f_[kPairFloats * static_cast<size_t>(a)];
   const __m128 ox = _mm_set1_ps(fa[0]), oy = _mm_set1_ps(fa[1]);
   const __m128 zi = _mm_set1_ps(fa[2]), zzi = _mm_set1_ps(fa[3]);
@@ -374,134 +463,224 @@ void CirclingFast::CandidateRow(int a) {
     ux[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_x_[d] : nan);
     uy[s] = _mm_set1_ps(pa.num_segments > 0 ? dir_y_[d] : nan);
   }
-  const int np = static_cast<int>(prepared_.size());
   // Stage 1, on all overlapping pairs: eq. (3)'s radius window and the
   // distance bounds.
-  for (int q0 = 0; q0 < num_overlap; q0 += 4) {
-    __m128 bx = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0])]);
-    __m128 by = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 1])]);
-    __m128 zj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 2])]);
-    __m128 zzj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 3])]);
-    _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
-    const __m128 dx = _mm_sub_ps(bx, ox);
-    const __m128 dy = _mm_sub_ps(by, oy);
-    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
-    const __m128 B = _mm_sub_ps(zj, zi);
-    const __m128 tol_t4 =
-        _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
-                   _mm_mul_ps(tol_d2, d2));
-    const __m128 t_hi =
-        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
-    const __m128 t_lo =
-        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
-                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
-                   tol_t4);
-    __m128 any = zero;
-    for (int s = 0; s < 4; ++s) {
-      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
-      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+#if defined(SALIENT_CIRCLING_AVX)
+  if (HasAvx()) {
+    Stage1Row r;
+    r.ox = fa[0];
+    r.oy = fa[1];
+    r.zi = fa[2];
+    r.zzi = fa[3];
+    r.inv_pmin = static_cast<float>(pa.inv_2_pmin);
+    r.inv_pmax = static_cast<float>(pa.inv_2_pmax);
+    r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
+    r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
+    r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
+                                 std::max(0.0, o.min_baseline_m - tol_m));
+    r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
+    r.tol_m = tol_m;
+    r.tol_abs = tol_abs_f;
+    r.tol_rel = tol_rel_f;
+    r.tol_d2 = tol_d2_f;
+    r.ux = dir_x_.data() + pa.dir_begin;
+    r.uy = dir_y_.data() + pa.dir_begin;
+    r.num_segments = pa.num_segments;
+    num_pairs = Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap, overlap_begin_[a],
+                          pairs, num_pairs);
+  } else
+#endif
+    for (int q0 = 0; q0 < num_overlap; q0 += 4) {
+      __m128 bx = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0])]);
+      __m128 by = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 1])]);
+      __m128 zj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 2])]);
+      __m128 zzj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 3])]);
+      _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
+      const __m128 dx = _mm_sub_ps(bx, ox);
+      const __m128 dy = _mm_sub_ps(by, oy);
+      const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+      const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
+      const __m128 B = _mm_sub_ps(zj, zi);
+      const __m128 tol_t4 =
+          _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
+                     _mm_mul_ps(tol_d2, d2));
+      const __m128 t_hi =
+          _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+      const __m128 t_lo =
+          _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                                _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                     tol_t4);
+      __m128 any = zero;
+      for (int s = 0; s < 4; ++s) {
+        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
+        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+      }
+      for (int s = 4; s < pa.num_segments; ++s) {
+        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
+                                    _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
+        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+      }
+      // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
+      const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
+      const __m128 bad_dz =
+          _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
+      const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
+      const __m128 ok = _mm_andnot_ps(
+          _mm_or_ps(bad_dz,
+                    _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
+          any);
+      // Branch-free compaction of the passing lanes (positions in overlap_);
+      // lanes past the row's end belong to the next row and are masked off.
+      const int valid = num_overlap - q0 >= 4 ? 15 : (1 << (num_overlap - q0)) - 1;
+      const int m = _mm_movemask_ps(ok) & valid;
+      for (int l = 0; l < 4; ++l) {
+        pairs[num_pairs] = overlap_begin_[a] + q0 + l;
+        num_pairs += (m >> l) & 1;
+      }
     }
-    for (int s = 4; s < pa.num_segments; ++s) {
-      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
-                                  _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
-      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
-    }
-    // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
-    const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
-    const __m128 bad_dz = _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
-    const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
-    const __m128 ok = _mm_andnot_ps(
-        _mm_or_ps(bad_dz,
-                  _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
-        any);
-    // Branch-free compaction of the passing lanes (positions in overlap_);
-    // lanes past the row's end belong to the next row and are masked off.
-    const int valid = num_overlap - q0 >= 4 ? 15 : (1 << (num_overlap - q0)) - 1;
-    const int m = _mm_movemask_ps(ok) & valid;
-    for (int l = 0; l < 4; ++l) {
-      pairs[num_pairs] = overlap_begin_[a] + q0 + l;
-      num_pairs += (m >> l) & 1;
-    }
-  }
-  // Stage 2, on the survivors (about a quarter), four at a time, compacted
-  // in place: some segment passes the radius window and eq. (5).
-  const int num_stage1 = num_pairs;
-  for (int l = 0; l < 3; ++l) pairs[num_stage1 + l] = overlap_begin_[np];  // NaN entry
-  num_pairs = 0;
-  for (int q0 = 0; q0 < num_stage1; q0 += 4) {
-    int pos[4];
-    for (int l = 0; l < 4; ++l) pos[l] = pairs[q0 + l];
-    uint64_t seg[4] = {0, 0, 0, 0};
-    const float* f0 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[0]])];
-    const float* f1 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[1]])];
-    const float* f2 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[2]])];
-    const float* f3 = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[3]])];
-    __m128 bx = _mm_loadu_ps(f0), by = _mm_loadu_ps(f1);
-    __m128 zj = _mm_loadu_ps(f2), zzj = _mm_loadu_ps(f3);
-    _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
-    __m128 npx = _mm_loadu_ps(f0 + 4), npy = _mm_loadu_ps(f1 + 4);
-    __m128 nmx = _mm_loadu_ps(f2 + 4), nmy = _mm_loadu_ps(f3 + 4);
-    _MM_TRANSPOSE4_PS(npx, npy, nmx, nmy);  // rows (n+, n−) -> columns
-    const __m128 dx = _mm_sub_ps(bx, ox);
-    const __m128 dy = _mm_sub_ps(by, oy);
-    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
-    const __m128 B = _mm_sub_ps(zj, zi);
-    const __m128 tol_t4 =
-        _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
-                   _mm_mul_ps(tol_d2, d2));
-    const __m128 t_hi =
-        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
-    const __m128 t_lo =
-        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
-                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
-                   tol_t4);
-    // n±·(o_i − o_j), so that n±·(centre − o_j) = c± + (z_i + R) n±·u.
-    const __m128 cp = _mm_sub_ps(zero, _mm_add_ps(_mm_mul_ps(npx, dx), _mm_mul_ps(npy, dy)));
-    const __m128 cm = _mm_sub_ps(zero, _mm_add_ps(_mm_mul_ps(nmx, dx), _mm_mul_ps(nmy, dy)));
-    __m128 any = zero;
-    for (int s = 0; s < pa.num_segments; ++s) {
-      const __m128 sx = _mm_set1_ps(dir_x_[pa.dir_begin + s]);
-      const __m128 sy = _mm_set1_ps(dir_y_[pa.dir_begin + s]);
-      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, sx), _mm_mul_ps(dy, sy));
-      const __m128 in_window = _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi));
-      const __m128 den = _mm_mul_ps(two, _mm_add_ps(t, B));
-      const __m128 num = _mm_sub_ps(A, _mm_mul_ps(_mm_mul_ps(two, zi), t));
-      // One division: R_f = num · (1/den) adds a rounding of 2^-23 |R_f|,
-      // far inside tol_m for an accepted R < p_max.
-      const __m128 inv_den = _mm_div_ps(one, den);
-      const __m128 reach_c = _mm_add_ps(zi, _mm_mul_ps(num, inv_den));  // z_i + R_f
-      const __m128 lim = _mm_sub_ps(zero, _mm_add_ps(tol_m4, _mm_mul_ps(r_err, inv_den)));
-      const __m128 fp =
-          _mm_add_ps(cp, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(npx, sx), _mm_mul_ps(npy, sy))));
-      const __m128 fm =
-          _mm_add_ps(cm, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(nmx, sx), _mm_mul_ps(nmy, sy))));
-      const __m128 in_beam = _mm_or_ps(_mm_cmple_ps(den, min_den),
-                                       _mm_and_ps(_mm_cmpge_ps(fp, lim), _mm_cmpge_ps(fm, lim)));
-      const __m128 pass = _mm_and_ps(in_window, in_beam);
-      any = _mm_or_ps(any, pass);
-      // Per lane, the segments (< 64) that may pass: ProcessPair tests only
-      // these.
-      const int ms = _mm_movemask_ps(pass);
-      for (int l = 0; l < 4; ++l) seg[l] |= static_cast<uint64_t>((ms >> l) & 1) << (s & 63);
-    }
-    const int valid = num_stage1 - q0 >= 4 ? 15 : (1 << (num_stage1 - q0)) - 1;
-    const int m = _mm_movemask_ps(any) & valid;
-    for (int l = 0; l < 4; ++l) {
-      pairs[num_pairs] = pos[l];
-      masks[num_pairs] = pa.num_segments > 64 ? ~uint64_t{0} : seg[l];
-      num_pairs += (m >> l) & 1;
-    }
-  }
 #else
   for (int q = overlap_begin_[a]; q < overlap_begin_[a + 1]; ++q) {
     pairs[num_pairs] = q;
-    masks[num_pairs] = ~uint64_t{0};
     num_pairs += PairMayHaveCircle(a, overlap_[q]);
   }
 #endif
-  num_row_pairs_ = num_pairs;
+  for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
+  num_cand_ = num_pairs;
+}
+
+void CirclingFast::FilterEq5() {
+  uint64_t* seg_out = cand_seg_.data();
+#if defined(__SSE2__)
+  if (eq5_pretest_) {
+    const CirclingOptions& o = options_;
+    const int np = static_cast<int>(prepared_.size());
+    const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
+    const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
+    // PairStage1's window test again (same tolerances), then eq. (5):
+    // Eq. (5) in float: R_f = num_f / den_f of eq. (3) (num = A − 2 z_i t,
+    // den = 2 (t + B)) and the centre o_i + (z_i + R_f) u against the widened
+    // beam j's edge normals n± (Prepare). With |num_f − num| ≤ δn and
+    // |den_f − den| ≤ δd (the margins above), R_f − R = (num_f − num)/den_f
+    // + R (den − den_f)/den_f, so |R_f − R| ≤ (δn + p_max δd)/den_f for an
+    // accepted R < p_max: the centre moves by at most that, plus tol_m for the
+    // rounding of the coordinates and of n±·(centre − o_j). A pair is kept
+    // when some segment passes the interval test and n±·(centre − o_j) ≥
+    // −(tol_m + (δn + p_max δd)/den_f), or when den_f ≤ 10 δd (then den_f
+    // says nothing; an accepted R needs den > 0).
+    const double delta_num = 1e-4 + 4e-6 * span * span;
+    const double delta_den = 1e-4 + 4e-6 * span;
+    const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
+    const __m128 r_err = _mm_set1_ps(static_cast<float>(delta_num + o.p_max_m * delta_den));
+    const __m128 min_den = _mm_set1_ps(static_cast<float>(10.0 * delta_den));
+    const __m128 two = _mm_set1_ps(2.0f), one = _mm_set1_ps(1.0f);
+    const __m128 tol_rel = _mm_set1_ps(4e-6f * static_cast<float>(1.0 + inv_max));
+    const __m128 tol_abs =
+        _mm_set1_ps(static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6));
+    const __m128 tol_d2 = _mm_set1_ps(static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max)));
+    const __m128 two_pmin = _mm_set1_ps(static_cast<float>(2.0 * o.p_min_m));
+    const __m128 two_pmax = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m));
+    const __m128 tol_m4 = _mm_set1_ps(tol_m);
+    const __m128 zero = _mm_setzero_ps();
+    // Four pairs at a time from the flat list (any rows); padding lanes use
+    // the all-NaN entries np and pass nothing.
+    const int n = num_cand_;
+    for (int l = 0; l < 3; ++l) {
+      cand_pos_[n + l] = overlap_begin_[np];
+      cand_row_[n + l] = np;
+    }
+    int kept = 0;
+    for (int q0 = 0; q0 < n; q0 += 4) {
+      int pos[4], row[4];
+      for (int l = 0; l < 4; ++l) {
+        pos[l] = cand_pos_[q0 + l];
+        row[l] = cand_row_[q0 + l];
+      }
+      const float* fj[4];
+      const float* fi[4];
+      const float* di[4];
+      for (int l = 0; l < 4; ++l) {
+        fj[l] = &pair_f_[kPairFloats * static_cast<size_t>(overlap_[pos[l]])];
+        fi[l] = &pair_f_[kPairFloats * static_cast<size_t>(row[l])];
+        di[l] = &dir4_[8 * static_cast<size_t>(row[l])];
+      }
+      // Rows of the records -> columns (one value of the four pairs each).
+      __m128 bx = _mm_loadu_ps(fj[0]), by = _mm_loadu_ps(fj[1]);
+      __m128 zj = _mm_loadu_ps(fj[2]), zzj = _mm_loadu_ps(fj[3]);
+      _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // j: x, y, z, z²
+      __m128 npx = _mm_loadu_ps(fj[0] + 4), npy = _mm_loadu_ps(fj[1] + 4);
+      __m128 nmx = _mm_loadu_ps(fj[2] + 4), nmy = _mm_loadu_ps(fj[3] + 4);
+      _MM_TRANSPOSE4_PS(npx, npy, nmx, nmy);  // j: n+, n−
+      __m128 ox = _mm_loadu_ps(fi[0]), oy = _mm_loadu_ps(fi[1]);
+      __m128 zi = _mm_loadu_ps(fi[2]), zzi = _mm_loadu_ps(fi[3]);
+      _MM_TRANSPOSE4_PS(ox, oy, zi, zzi);  // i: x, y, z, z²
+      __m128 inv_pmin = _mm_loadu_ps(fi[0] + 8), inv_pmax = _mm_loadu_ps(fi[1] + 8);
+      __m128 pad0 = _mm_loadu_ps(fi[2] + 8), pad1 = _mm_loadu_ps(fi[3] + 8);
+      _MM_TRANSPOSE4_PS(inv_pmin, inv_pmax, pad0, pad1);  // i: 1/(2(z + p))
+      __m128 ux[4], uy[4];
+      for (int l = 0; l < 4; ++l) {
+        ux[l] = _mm_loadu_ps(di[l]);
+        uy[l] = _mm_loadu_ps(di[l] + 4);
+      }
+      _MM_TRANSPOSE4_PS(ux[0], ux[1], ux[2], ux[3]);  // i: segment s across pairs
+      _MM_TRANSPOSE4_PS(uy[0], uy[1], uy[2], uy[3]);
+      const __m128 dx = _mm_sub_ps(bx, ox);
+      const __m128 dy = _mm_sub_ps(by, oy);
+      const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+      const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
+      const __m128 B = _mm_sub_ps(zj, zi);
+      const __m128 tol_t4 =
+          _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
+                     _mm_mul_ps(tol_d2, d2));
+      const __m128 t_hi =
+          _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+      const __m128 t_lo =
+          _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                                _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                     tol_t4);
+      // n±·(o_i − o_j), so that n±·(centre − o_j) = c± + (z_i + R) n±·u.
+      const __m128 cp = _mm_sub_ps(zero, _mm_add_ps(_mm_mul_ps(npx, dx), _mm_mul_ps(npy, dy)));
+      const __m128 cm = _mm_sub_ps(zero, _mm_add_ps(_mm_mul_ps(nmx, dx), _mm_mul_ps(nmy, dy)));
+      __m128 any = zero;
+      uint64_t seg[4] = {0, 0, 0, 0};
+      for (int s = 0; s < 4; ++s) {  // NaN directions (no segment s) pass nothing
+        const __m128 sx = ux[s], sy = uy[s];
+        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, sx), _mm_mul_ps(dy, sy));
+        const __m128 in_window = _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi));
+        const __m128 den = _mm_mul_ps(two, _mm_add_ps(t, B));
+        const __m128 num = _mm_sub_ps(A, _mm_mul_ps(_mm_mul_ps(two, zi), t));
+        // One division: R_f = num · (1/den) adds a rounding of 2^-23 |R_f|,
+        // far inside tol_m for an accepted R < p_max.
+        const __m128 inv_den = _mm_div_ps(one, den);
+        const __m128 reach_c = _mm_add_ps(zi, _mm_mul_ps(num, inv_den));  // z_i + R_f
+        const __m128 lim = _mm_sub_ps(zero, _mm_add_ps(tol_m4, _mm_mul_ps(r_err, inv_den)));
+        const __m128 fp = _mm_add_ps(
+            cp, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(npx, sx), _mm_mul_ps(npy, sy))));
+        const __m128 fm = _mm_add_ps(
+            cm, _mm_mul_ps(reach_c, _mm_add_ps(_mm_mul_ps(nmx, sx), _mm_mul_ps(nmy, sy))));
+        const __m128 in_beam = _mm_or_ps(_mm_cmple_ps(den, min_den),
+                                         _mm_and_ps(_mm_cmpge_ps(fp, lim), _mm_cmpge_ps(fm, lim)));
+        const __m128 pass = _mm_and_ps(in_window, in_beam);
+        any = _mm_or_ps(any, pass);
+        // Per pair, the segments that may pass: ProcessPair tests only these.
+        const int ms = _mm_movemask_ps(pass);
+        for (int l = 0; l < 4; ++l) seg[l] |= static_cast<uint64_t>((ms >> l) & 1) << s;
+      }
+      // Branch-free compaction in place (kept ≤ q0 + l: already read).
+      const int m = _mm_movemask_ps(any) & (n - q0 >= 4 ? 15 : (1 << (n - q0)) - 1);
+      for (int l = 0; l < 4; ++l) {
+        cand_pos_[kept] = pos[l];
+        cand_row_[kept] = row[l];
+        seg_out[kept] = seg[l];
+        kept += (m >> l) & 1;
+      }
+    }
+    num_cand_ = kept;
+    return;
+  }
+#endif
+  // No float eq. (5) stage (no SSE, or beams of more than four segments):
+  // every segment of the stage-1 pairs is tried.
+  for (int q = 0; q < num_cand_; ++q) seg_out[q] = ~uint64_t{0};
 }
 
 void CirclingFast::ProcessPair(int a, int pos, uint64_t segments, CircleCloud* out) {
@@ -636,8 +815,6 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   words_ = (np + 63) / 64;
   third_.resize(np);
   shared_.resize(np + 4);
-  row_pairs_.resize(np + 4);
-  row_segments_.resize(np + 4);
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes
   // overlap. All rows first: third footprints k > j come from rows i and j.
@@ -657,16 +834,20 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   }
   overlap_.resize(num_overlap);
   overlap_begin_[np] = static_cast<int>(overlap_.size());
-  overlap_.insert(overlap_.end(), 3, np);
+  overlap_.insert(overlap_.end(), 7, np);
+  // Candidate pairs: at most all overlapping pairs, plus padding.
+  cand_pos_.resize(overlap_.size() + 8);
+  cand_row_.resize(overlap_.size() + 8);
+  cand_seg_.resize(overlap_.size() + 8);
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
   out.circles.reserve(last_circles_);
   out.confirmers.reserve(last_confirmers_);
-  for (int a = 0; a < np; ++a) {
-    CandidateRow(a);
-    for (int q = 0; q < num_row_pairs_; ++q) ProcessPair(a, row_pairs_[q], row_segments_[q], &out);
-  }
+  num_cand_ = 0;
+  for (int a = 0; a < np; ++a) PairStage1(a);
+  FilterEq5();
+  for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q], &out);
   last_circles_ = out.circles.size();
   last_confirmers_ = out.confirmers.size();
   return out;

@@ -116,10 +116,13 @@ class CirclingFast {
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
   void FillBoxRow(int a);
-  // Sets row_pairs_[0, num_row_pairs_) to the positions in overlap_ of the
-  // footprints b > a overlapping a that pass PairMayHaveCircle's tests in
-  // float (conservative), ascending.
-  void CandidateRow(int a);
+  // Appends to the candidate pairs (cand_pos_, cand_row_) the footprints
+  // b > a overlapping a that pass PairMayHaveCircle's tests in float
+  // (conservative), ascending.
+  void PairStage1(int a);
+  // Keeps the candidate pairs of which some segment may pass eq. (5) (float,
+  // conservative) and sets their cand_seg_.
+  void FilterEq5();
 
   CirclingOptions options_;
   std::vector<Prepared> prepared_;  // in input order
@@ -133,11 +136,15 @@ class CirclingFast {
   // a are overlap_[overlap_begin_[a], overlap_begin_[a + 1]).
   std::vector<int> overlap_;
   std::vector<int> overlap_begin_;
-  std::vector<uint64_t> row_segments_;  // their segments that may pass
-  std::vector<int> row_pairs_;          // CandidateRow's result (positions in overlap_)
-  int num_row_pairs_ = 0;
-  std::vector<int> third_;   // third-footprint candidates of one circle
-  std::vector<int> shared_;  // k > j overlapping i and j (one pair)
+  // Candidate pairs [0, num_cand_), ordered by (a, b): position of b in
+  // overlap_, a, and the segments that may pass.
+  std::vector<int> cand_pos_, cand_row_;
+  std::vector<uint64_t> cand_seg_;
+  int num_cand_ = 0;
+  std::vector<float> dir4_;   // four segment directions (x, then y) per footprint, NaN-padded
+  bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
+  std::vector<int> third_;    // third-footprint candidates of one circle
+  std::vector<int> shared_;   // k > j overlapping i and j (one pair)
   // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
   // filters: boxes rounded outwards, origins relative to the first prepared
   // footprint. They only reject pairs the exact tests would reject.
