@@ -15,6 +15,12 @@
 namespace salient {
 namespace {
 
+// Returns +1 when p is left of the directed line a→b (or on it), −1 when right.
+int SideOfLine(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const Vec2 d = b - a, r = p - a;
+  return d.x() * r.y() - d.y() * r.x() >= 0.0 ? 1 : -1;
+}
+
 using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -148,8 +154,17 @@ void SlamRunner::Observe(double t, const std::vector<PointObservation>& points,
       const Vec2 u = (b - a) / L;
       const double ta = (TransformPoint(x0, lines[i].end_a) - a).dot(u);
       const double tb = (TransformPoint(x0, lines[i].end_b) - a).dot(u);
-      return std::max(ta, tb) >= -options_.line_max_gap_m &&
-             std::min(ta, tb) <= L + options_.line_max_gap_m;
+      if (std::max(ta, tb) < -options_.line_max_gap_m ||
+          std::min(ta, tb) > L + options_.line_max_gap_m) {
+        return false;
+      }
+      const int first_side = ekf_.landmark(l).side;
+      if (first_side == 0 || SideOfLine(a, b, x0.translation()) == first_side) return true;
+      Vec2 zp;
+      Mat2 S;
+      if (!ekf_.Predicted(l, R[i], &zp, &S)) return false;
+      const Vec2 nu(z[i].x() - zp.x(), AngleDiff(z[i].y(), zp.y()));
+      return nu.dot(S.ldlt().solve(nu)) < options_.back_face_gate_chi2;
     };
     const std::vector<int> a =
         Associate(ekf_, LandmarkKind::kLine, z, R, options_.association, overlap);
@@ -215,6 +230,9 @@ void SlamRunner::Observe(double t, const std::vector<PointObservation>& points,
     R(2, 2) = R(3, 3) = options_.line_along_sigma_m * options_.line_along_sigma_m;
     const int l = ekf_.AddLine(z, R, -1, t);
     ekf_.SetConfirmed(l, confirm_now);
+    Vec2 a, b;
+    ekf_.line(l, &a, &b);
+    ekf_.SetSide(l, SideOfLine(a, b, ekf_.pose().translation()));
     source_ids_.emplace_back();
     result_.new_landmarks++;
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "salient/geometry/angles.h"
@@ -290,6 +291,64 @@ TEST(SlamRunner, ExplorationLogLandmarkPathHandChecked) {
   }
   EXPECT_NEAR(ComputeAte(r.truth, r.slam).max, 0.0, 1e-9);
   EXPECT_NEAR(r.odom.back().pose.x, 2.0, 1e-12);
+}
+
+// A face seen from across a wall is not the wall's other face: a line
+// landmark first seen from below (y = 1, seen from y = 0) and then a parallel
+// line 0.45 m behind it seen from above (y = 1.45, from y = 2). With the
+// ordinary gate the two are associated (the test shows it can fail); with
+// the back-face gate they are not, while the same line y = 1 seen from
+// above (a thin wall's other face) still is.
+TEST(SlamRunner, LineFacesAcrossAWallAreNotAssociated) {
+  auto run = [](double behind_y, double back_face_gate_chi2) {
+    ExplorationLog log;
+    log.header.start_in_plan = Pose2{0.0, 0.0, 0.0};
+    std::vector<Pose2> poses;
+    for (int k = 0; k <= 4; ++k) poses.push_back({0.5 * k, 0.0, 0.0});
+    for (int k = 1; k <= 4; ++k) poses.push_back({2.0 - 0.25 * k, 0.5 * k, 0.0});
+    for (int k = 0; k < 3; ++k) poses.push_back({1.0 - 0.1 * k, 2.0, 0.0});
+    for (size_t k = 0; k < poses.size(); ++k) {
+      const double t = static_cast<double>(k);
+      log.records.push_back(OdometryPoseRecord{t, poses[k]});
+      log.records.push_back(TruthRecord{t, poses[k]});
+      log.records.push_back(SonarScanRecord{t, {}});
+    }
+    size_t scan = 0;
+    FrontEnd front_end = [&](const Pose2&, const SonarScanRecord&) {
+      const Pose2 x = poses[scan++];
+      FeatureObservations f;
+      const bool below = x.y<0.5, above = x.y> 1.9;
+      if (!below && !above) return f;
+      const double wall_y = below ? 1.0 : behind_y;
+      LineObservation o;
+      o.rho_m = std::abs(wall_y - x.y);
+      o.alpha_rad = below ? M_PI / 2 : -M_PI / 2;
+      o.covariance << 1.2e-3, 0.0, 0.0, 1e-4;
+      o.end_a = Vec2(0.0 - x.x, wall_y - x.y);
+      o.end_b = Vec2(2.0 - x.x, wall_y - x.y);
+      o.num_points = 10;
+      f.lines.push_back(o);
+      return f;
+    };
+    SlamRunnerOptions options;
+    options.back_face_gate_chi2 = back_face_gate_chi2;
+    return SlamRunner(options).Run(log, front_end, false);
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  // Without the rule, the face behind is taken for the first line: the
+  // line or the pose is dragged by about 0.1 m or more.
+  const SlamResult dragged = run(1.45, inf);
+  ASSERT_FALSE(dragged.map.lines.empty());
+  EXPECT_GT(std::max(std::abs(dragged.map.lines[0].end_a.y() - 1.0),
+                     ComputeAte(dragged.truth, dragged.slam).max),
+            0.1);
+  const SlamResult r = run(1.45, SlamRunnerOptions{}.back_face_gate_chi2);
+  ASSERT_FALSE(r.map.lines.empty());
+  EXPECT_NEAR(r.map.lines[0].end_a.y(), 1.0, 0.02);
+  EXPECT_NEAR(r.map.lines[0].end_b.y(), 1.0, 0.02);
+  EXPECT_LT(ComputeAte(r.truth, r.slam).max, 0.05);
+  // The other face of a thin wall is still the same landmark.
+  EXPECT_EQ(run(1.0, SlamRunnerOptions{}.back_face_gate_chi2).map.lines.size(), 1u);
 }
 
 TEST(Ate, StatsAsEvoNamesThem) {

@@ -59,6 +59,9 @@ struct LandmarkInfo {
   // TentativeOptions::confirm_hits); tentative landmarks are in the state
   // but are removed when not confirmed in time.
   bool confirmed = true;
+  // Line landmarks: the side of the line a–b the robot stood on when the
+  // face was first seen (+1: left of a→b, −1: right; 0: not recorded).
+  int side = 0;
 };
 
 // One observation paired with landmark `landmark` (index into landmarks()).
@@ -120,6 +123,7 @@ class EkfSlam {
   // Marks an observation of landmark l at time t (bookkeeping only).
   void MarkObserved(int l, double t);
   void SetConfirmed(int l, bool confirmed) { landmarks_[l].confirmed = confirmed; }
+  void SetSide(int l, int side) { landmarks_[l].side = side; }
 
   // Removes landmark l from the state (marginalisation: its rows and
   // columns are dropped; exact for a Gaussian). Later landmarks' indices

@@ -80,6 +80,14 @@ struct SlamRunnerOptions {
   // maximum gap between an observed and a map segment along the line.
   double line_along_sigma_m = 0.10;
   double line_max_gap_m = 0.30;
+  // A line seen from the other side than the one its landmark was first
+  // seen from is that landmark only when it matches tightly (NIS below this
+  // χ²(2) value, 4.61 = 90 %): a thin wall has two faces on one line, but a
+  // face across a wall is another object. With the ordinary gate (13.8 and
+  // line covariances ×9) the hall wall seen from the hall was taken for the
+  // TV-stand face 0.45 m behind it and dragged the pose 0.4 m (home, seed 2,
+  // one cylinder in the living room). +inf disables the rule.
+  double back_face_gate_chi2 = 4.61;
 };
 
 struct ErrorStats {  // as evo names them
