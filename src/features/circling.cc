@@ -39,21 +39,23 @@ float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::ab
 float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
 
 #if defined(SALIENT_CIRCLING_AVX)
-// Sets words first/64 … words − 1 of `adj`, bit b set for b ≥ first when the
-// box [x0, x1] × [y0, y1] overlaps box b of the SoA arrays (padded to whole
-// words). Same
-// comparisons as the SSE pass, eight boxes at a time.
+// Sets words first/64 … words − 1 of `adj`, bit b set for first ≤ b < n when
+// the box [x0, x1] × [y0, y1] overlaps box b of the SoA arrays (padded to
+// whole words). Same comparisons as the SSE pass, eight boxes at a time.
 __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* max_x,
                                               const float* min_y, const float* max_y, float x0,
-                                              float x1, float y0, float y1, int first, int words,
-                                              uint64_t* adj) {
+                                              float x1, float y0, float y1, int first, int n,
+                                              int words, uint64_t* adj) {
   const __m256 ax0 = _mm256_set1_ps(x0), ax1 = _mm256_set1_ps(x1);
   const __m256 ay0 = _mm256_set1_ps(y0), ay1 = _mm256_set1_ps(y1);
   // Each 64-bit word is assembled in a register and stored once (an |= to
   // memory per block would chain every block through store forwarding).
   for (int word = first >> 6; word < words; ++word) {
     uint64_t bits = 0;
-    for (int b0 = word << 6; b0 < (word + 1) << 6; b0 += 8) {
+    // Blocks of eight from the one holding `first` (earlier ones: b < first)
+    // to the one holding footprint n − 1 (later ones are padding).
+    const int end = std::min((word + 1) << 6, n);
+    for (int b0 = std::max(word << 6, first & ~7); b0 < end; b0 += 8) {
       const __m256 hit =
           _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_loadu_ps(min_x + b0), ax1, _CMP_LE_OQ),
                                       _mm256_cmp_ps(ax0, _mm256_loadu_ps(max_x + b0), _CMP_LE_OQ)),
@@ -239,6 +241,7 @@ CirclingFast::CirclingFast(const CirclingOptions& options) : options_(options) {
 void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const CirclingOptions& o = options_;
   prepared_.clear();
+  prepared_box_.clear();
   dirs_.clear();
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
   // recomputed only when the beam width changes (one sin/cos per footprint).
@@ -307,21 +310,23 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     if (-ax >= cos_edge) lo_x = std::min(lo_x, ox - r_out);
     if (ay >= cos_edge) hi_y = std::max(hi_y, oy + r_out);
     if (-ay >= cos_edge) lo_y = std::min(lo_y, oy - r_out);
-    p.box_min = Vec2(lo_x - kAabbMarginM, lo_y - kAabbMarginM);
-    p.box_max = Vec2(hi_x + kAabbMarginM, hi_y + kAabbMarginM);
+    PreparedBox pb;
+    pb.box_min = Vec2(lo_x - kAabbMarginM, lo_y - kAabbMarginM);
+    pb.box_max = Vec2(hi_x + kAabbMarginM, hi_y + kAabbMarginM);
     p.index = idx;
     // Inward normals of the edges of beam j widened to β/2 + kBeamPretestRad,
     // n+ = (sin(θ + h), −cos(θ + h)) and n− = (−sin(θ − h), cos(θ − h)):
     // a direction w is inside the widened beam iff n+·w ≥ 0 and n−·w ≥ 0
     // (h < 90°; wider beams get zero normals, which accept everything).
-    p.pretest_normals.setZero();
+    pb.pretest_normals.setZero();
     if (pretest_half < 0.5 * kPi - 1e-3) {
       const double ca = p.axis.x(), sa = p.axis.y();
       const double ch = pretest_rot.x(), sh = pretest_rot.y();
-      p.pretest_normals << sa * ch + ca * sh, -(ca * ch - sa * sh), -(sa * ch - ca * sh),
+      pb.pretest_normals << sa * ch + ca * sh, -(ca * ch - sa * sh), -(sa * ch - ca * sh),
           ca * ch + sa * sh;
     }
     prepared_.push_back(p);
+    prepared_box_.push_back(pb);
   }
   // Float SoA copies, padded to whole 64-bit words with boxes that overlap
   // nothing.
@@ -340,10 +345,11 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   double max_coord = 0.0;
   for (int a = 0; a < np; ++a) {
     const Prepared& p = prepared_[a];
-    box_min_x_[a] = FloatDown(p.box_min.x() - ref.x());
-    box_min_y_[a] = FloatDown(p.box_min.y() - ref.y());
-    box_max_x_[a] = FloatUp(p.box_max.x() - ref.x());
-    box_max_y_[a] = FloatUp(p.box_max.y() - ref.y());
+    const PreparedBox& pb = prepared_box_[a];
+    box_min_x_[a] = FloatDown(pb.box_min.x() - ref.x());
+    box_min_y_[a] = FloatDown(pb.box_min.y() - ref.y());
+    box_max_x_[a] = FloatUp(pb.box_max.x() - ref.x());
+    box_max_y_[a] = FloatUp(pb.box_max.y() - ref.y());
     float* f = &pair_f_[kPairFloats * static_cast<size_t>(a)];
     max_coord =
         std::max({max_coord, std::abs(p.origin.x() - ref.x()), std::abs(p.origin.y() - ref.y())});
@@ -351,7 +357,7 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     f[1] = static_cast<float>(p.origin.y() - ref.y());
     f[2] = static_cast<float>(p.range_m);
     f[3] = static_cast<float>(p.range_m * p.range_m);
-    for (int c = 0; c < 4; ++c) f[4 + c] = static_cast<float>(p.pretest_normals[c]);
+    for (int c = 0; c < 4; ++c) f[4 + c] = static_cast<float>(pb.pretest_normals[c]);
     f[8] = static_cast<float>(p.inv_2_pmin);
     f[9] = static_cast<float>(p.inv_2_pmax);
     f[10] = f[11] = 0.0f;
@@ -380,7 +386,7 @@ void CirclingFast::FillBoxRow(int a) {
 #if defined(SALIENT_CIRCLING_AVX)
   if (HasAvx()) {
     BoxRowAvx(box_min_x_.data(), box_max_x_.data(), box_min_y_.data(), box_max_y_.data(),
-              box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, words_, adj);
+              box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, np, words_, adj);
     return;
   }
 #endif
@@ -683,7 +689,7 @@ void CirclingFast::FilterEq5() {
   for (int q = 0; q < num_cand_; ++q) seg_out[q] = ~uint64_t{0};
 }
 
-void CirclingFast::ProcessPair(int a, int pos, uint64_t segments, CircleCloud* out) {
+void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const int b = overlap_[pos];
   const CirclingOptions& o = options_;
   const Prepared& pi = prepared_[a];
@@ -712,8 +718,7 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments, CircleCloud* o
   if (!(t_lo < t_hi)) return;
   const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
   const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
-  int* shared = shared_.data();
-  int num_shared = -1;  // not listed yet
+  int shared_begin = -1;  // shared_ list of this pair not built yet
   // Segments by chunks of 64: those of `segments` (chunk 0) or all (later
   // chunks), in order, each through the exact interval test and then eq. (3).
   for (int s0 = 0; s0 < pi.num_segments; s0 += 64) {
@@ -737,50 +742,87 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments, CircleCloud* o
       if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
       // Third footprints k > j: the centre lies in the sector boxes of i, j
       // and k, so k overlaps both i and j (bit k of row_i & row_j), listed
-      // once per pair. First the squared form of (i), without branches, then
-      // the exact tests.
-      if (num_shared < 0) {
-        num_shared = 0;
+      // once per pair in shared_. The circle and its list go to
+      // TestThirdFootprints.
+      if (shared_begin < 0) {
+        shared_begin = num_shared_;
+        if (static_cast<size_t>(num_shared_ + words_ * 64 + 4) > shared_.size()) {
+          shared_.resize(2 * shared_.size() + words_ * 64 + 4);
+        }
         const int w0 = (b + 1) >> 6;
         for (int word = w0; word < words_; ++word) {
           uint64_t bits = row_i[word] & row_j[word];
           if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
-          num_shared = AppendBits(bits, word << 6, shared, num_shared);
+          num_shared_ = AppendBits(bits, word << 6, shared_.data(), num_shared_);
         }
       }
-      int num_cand = 0;
-      for (int q = 0; q < num_shared; ++q) {
-        const int k = shared[q];
-        const Prepared& pk = prepared_[k];
-        const Vec2 v = center - pk.origin;
-        // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
-        const double dist2 = v.squaredNorm();
-        const double lo = radius + pk.range_m - o.sigma_m;
-        const double hi = radius + pk.range_m + o.sigma_m;
-        third_[num_cand] = k;
-        num_cand += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
-      }
-      CircleHypothesis c;
-      c.confirm_begin = static_cast<int>(out->confirmers.size());
-      for (int c3 = 0; c3 < num_cand; ++c3) {
-        const Prepared& pk = prepared_[third_[c3]];
-        const Vec2 v = center - pk.origin;
-        const double dist = std::sqrt(v.squaredNorm());
-        if (!(std::abs(dist - radius - pk.range_m) < o.sigma_m)) continue;
-        if (v.dot(pk.axis) < dist * pk.cos_half) continue;
-        if ((pk.origin - pi.origin).squaredNorm() < minb2) continue;
-        if ((pk.origin - pj.origin).squaredNorm() < minb2) continue;
-        out->confirmers.push_back(pk.index);
-        ++c.support;
-      }
-      if (c.support == 0) continue;
-      c.center = center;
-      c.radius_m = radius;
-      c.first = pi.index;
-      c.second = pj.index;
-      c.segment = s;
-      out->circles.push_back(c);
+      circle_cands_.push_back({center, radius, a, b, s, shared_begin, num_shared_});
     }
+  }
+}
+
+void CirclingFast::TestThirdFootprints(CircleCloud* out) {
+  const CirclingOptions& o = options_;
+  const double minb2 = o.min_baseline_m * o.min_baseline_m;
+  // Flat loops over all circles of the window (independent iterations, no
+  // per-circle latency chain). First the squared form of (i) for every
+  // (circle, shared k), without branches: (circle, k) kept in order.
+  size_t total = 0;
+  for (const CircleCand& c : circle_cands_) total += c.shared_end - c.shared_begin;
+  tri_circle_.resize(total + 1);
+  tri_k_.resize(total + 1);
+  int n = 0;
+  for (int ci = 0; ci < static_cast<int>(circle_cands_.size()); ++ci) {
+    const CircleCand& c = circle_cands_[ci];
+    for (int q = c.shared_begin; q < c.shared_end; ++q) {
+      const int k = shared_[q];
+      const Prepared& pk = prepared_[k];
+      const Vec2 v = c.center - pk.origin;
+      // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
+      const double dist2 = v.squaredNorm();
+      const double lo = c.radius_m + pk.range_m - o.sigma_m;
+      const double hi = c.radius_m + pk.range_m + o.sigma_m;
+      tri_circle_[n] = ci;
+      tri_k_[n] = k;
+      n += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+    }
+  }
+  // Then the exact tests ((i), the third beam, the baselines), compacted the
+  // same way, and the support of each circle.
+  support_.assign(circle_cands_.size(), 0);
+  int kept = 0;
+  for (int t = 0; t < n; ++t) {
+    const CircleCand& c = circle_cands_[tri_circle_[t]];
+    const Prepared& pk = prepared_[tri_k_[t]];
+    const Vec2 v = c.center - pk.origin;
+    const double dist = std::sqrt(v.squaredNorm());
+    const bool ok = (std::abs(dist - c.radius_m - pk.range_m) < o.sigma_m) &
+                    !(v.dot(pk.axis) < dist * pk.cos_half) &
+                    !((pk.origin - prepared_[c.first].origin).squaredNorm() < minb2) &
+                    !((pk.origin - prepared_[c.second].origin).squaredNorm() < minb2);
+    tri_circle_[kept] = tri_circle_[t];
+    tri_k_[kept] = tri_k_[t];
+    kept += ok;
+  }
+  for (int t = 0; t < kept; ++t) ++support_[tri_circle_[t]];
+  // Circles with support, in order (pairs, then segments), each with its
+  // confirmers ascending.
+  out->confirmers.reserve(out->confirmers.size() + kept);
+  for (int t = 0; t < kept; ++t) out->confirmers.push_back(prepared_[tri_k_[t]].index);
+  int begin = 0;
+  for (size_t ci = 0; ci < circle_cands_.size(); ++ci) {
+    if (support_[ci] == 0) continue;
+    const CircleCand& c = circle_cands_[ci];
+    CircleHypothesis h;
+    h.center = c.center;
+    h.radius_m = c.radius_m;
+    h.first = prepared_[c.first].index;
+    h.second = prepared_[c.second].index;
+    h.segment = c.segment;
+    h.support = support_[ci];
+    h.confirm_begin = begin;
+    begin += h.support;
+    out->circles.push_back(h);
   }
 }
 
@@ -813,8 +855,8 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   Prepare(fp);
   const int np = static_cast<int>(prepared_.size());
   words_ = (np + 63) / 64;
-  third_.resize(np);
-  shared_.resize(np + 4);
+  num_shared_ = 0;
+  circle_cands_.clear();
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes
   // overlap. All rows first: third footprints k > j come from rows i and j.
@@ -847,7 +889,8 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   num_cand_ = 0;
   for (int a = 0; a < np; ++a) PairStage1(a);
   FilterEq5();
-  for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q], &out);
+  for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);
+  TestThirdFootprints(&out);
   last_circles_ = out.circles.size();
   last_confirmers_ = out.confirmers.size();
   return out;

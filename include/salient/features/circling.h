@@ -89,29 +89,36 @@ class CirclingFast {
   const CirclingOptions& options() const { return options_; }
 
  private:
-  struct Prepared {
+  struct Prepared {  // the fields the pair and triple tests read, 96 bytes
     Vec2 origin;
     double range_m;
-    Vec2 axis;
     double cos_half;  // cos(β/2 + tolerance)
+    Vec2 axis;
     double cos_half2;
+    int index;  // into the input vector
+    int num_segments;
     double inv_2_pmin;  // 1 / (2 (z + p_min)), 1 / (2 (z + p_max))
     double inv_2_pmax;
+    int dir_begin;  // into dirs_
+  };
+  struct PreparedBox {  // Prepare's intermediate results, per prepared footprint
     // Bounding box of the annular sector holding every circle centre this
     // footprint can take part in (first, second or confirming third).
     Vec2 box_min, box_max;
-    // Inward edge normals (n+, n−) of the beam widened for CandidateRow.
+    // Inward edge normals (n+, n−) of the beam widened for FilterEq5.
     Eigen::Vector4d pretest_normals;
-    int num_segments;
-    int dir_begin;  // into dirs_
-    int index;      // into the input vector
   };
+
   void Prepare(const std::vector<Footprint>& footprints);
   // Circles of the ordered pair (i = prepared a, j = prepared b = overlap_[pos],
   // a < b), appended to `out`.
   // Only the segments s < 64 whose bit is set in `segments` are tried (a
   // superset of those with circles); segments ≥ 64 all.
-  void ProcessPair(int a, int pos, uint64_t segments, CircleCloud* out);
+  // Appends the pair's circles passing (g) and eq. (5) to circle_cands_.
+  void ProcessPair(int a, int pos, uint64_t segments);
+  // Third footprints of all circle_cands_ (h)–(j): appends the circles with
+  // support to `out`, in order.
+  void TestThirdFootprints(CircleCloud* out);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
@@ -126,7 +133,8 @@ class CirclingFast {
 
   CirclingOptions options_;
   std::vector<Prepared> prepared_;  // in input order
-  std::vector<Vec2> dirs_;          // segment directions φ1 (unit vectors)
+  std::vector<PreparedBox> prepared_box_;
+  std::vector<Vec2> dirs_;  // segment directions φ1 (unit vectors)
   // Upper-triangular overlap matrix of the prepared footprints' boxes (bit
   // b of row a set for overlapping b > a), one row of words_ 64-bit words
   // per footprint (np²/8 bytes).
@@ -143,8 +151,20 @@ class CirclingFast {
   int num_cand_ = 0;
   std::vector<float> dir4_;   // four segment directions (x, then y) per footprint, NaN-padded
   bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
-  std::vector<int> third_;    // third-footprint candidates of one circle
-  std::vector<int> shared_;   // k > j overlapping i and j (one pair)
+  // Circles of pairs passing (g) and eq. (5), in output order, with their
+  // third-footprint candidates shared_[shared_begin, shared_end) (k > j
+  // overlapping i and j; one list per pair).
+  struct CircleCand {
+    Vec2 center;
+    double radius_m;
+    int first, second, segment;  // prepared indices a, b; segment s
+    int shared_begin, shared_end;
+  };
+  std::vector<CircleCand> circle_cands_;
+  std::vector<int> shared_;  // [0, num_shared_) used
+  int num_shared_ = 0;
+  std::vector<int> tri_circle_, tri_k_;  // (circle, k) passing the squared (i)
+  std::vector<int> support_;
   // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
   // filters: boxes rounded outwards, origins relative to the first prepared
   // footprint. They only reject pairs the exact tests would reject.
