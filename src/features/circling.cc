@@ -68,7 +68,7 @@ __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* m
   }
 }
 
-// Stage 1 of CandidateRow (see there) for one row, eight footprints at a
+// Stage 1 of PairStage1 (see there) for one row, eight footprints at a
 // time: the same float operations as the SSE loop lane by lane, so the same
 // pairs pass.
 struct Stage1Row {
@@ -157,6 +157,40 @@ __attribute__((target("avx"))) int Stage1Avx(const Stage1Row& r, const float* pa
 
 bool HasAvx() {
   static const bool has = __builtin_cpu_supports("avx");
+  return has;
+}
+
+// BoxRowAvx sixteen boxes at a time, which also appends the overlapping b
+// (ascending) to list[n…] with compress-stores; returns the new count.
+// `list` needs room for n + (footprints after a) + 16.
+__attribute__((target("avx512f,popcnt"))) int BoxRowAvx512(const float* min_x, const float* max_x,
+                                                           const float* min_y, const float* max_y,
+                                                           float x0, float x1, float y0, float y1,
+                                                           int first, int n_boxes, int words,
+                                                           uint64_t* adj, int* list, int n) {
+  const __m512 ax0 = _mm512_set1_ps(x0), ax1 = _mm512_set1_ps(x1);
+  const __m512 ay0 = _mm512_set1_ps(y0), ay1 = _mm512_set1_ps(y1);
+  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (int word = first >> 6; word < words; ++word) {
+    uint64_t bits = 0;
+    const int end = std::min((word + 1) << 6, n_boxes);
+    for (int b0 = std::max(word << 6, first & ~15); b0 < end; b0 += 16) {
+      __mmask16 m = _mm512_cmp_ps_mask(_mm512_loadu_ps(min_x + b0), ax1, _CMP_LE_OQ);
+      m = _mm512_mask_cmp_ps_mask(m, ax0, _mm512_loadu_ps(max_x + b0), _CMP_LE_OQ);
+      m = _mm512_mask_cmp_ps_mask(m, _mm512_loadu_ps(min_y + b0), ay1, _CMP_LE_OQ);
+      m = _mm512_mask_cmp_ps_mask(m, ay0, _mm512_loadu_ps(max_y + b0), _CMP_LE_OQ);
+      if (b0 < first) m &= static_cast<__mmask16>(0xffffu << (first - b0));
+      bits |= static_cast<uint64_t>(m) << (b0 & 63);
+      _mm512_mask_compressstoreu_epi32(list + n, m, _mm512_add_epi32(_mm512_set1_epi32(b0), lanes));
+      n += __builtin_popcount(m);
+    }
+    adj[word] = bits;
+  }
+  return n;
+}
+
+bool HasAvx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt");
   return has;
 }
 #endif
@@ -411,10 +445,63 @@ void CirclingFast::FillBoxRow(int a) {
 #endif
 }
 
+void CirclingFast::SetStage1Constants() {
+#if defined(SALIENT_CIRCLING_AVX)
+  // The same values as PairStage1's SSE path computes per row.
+  const CirclingOptions& o = options_;
+  const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
+  const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
+  const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
+  Stage1Constants& r = stage1_constants_;
+  r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
+  r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
+  r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
+                               std::max(0.0, o.min_baseline_m - tol_m));
+  r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
+  r.tol_m = tol_m;
+  r.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
+  r.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
+  r.tol_d2 = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
+#endif
+}
+
 void CirclingFast::PairStage1(int a) {
   int* pairs = cand_pos_.data();  // sized by Run; no calls in the loops
   const int first_pair = num_cand_;
   int num_pairs = num_cand_;
+#if defined(SALIENT_CIRCLING_AVX)
+  if (HasAvx()) {
+    // The row-invariant constants are in stage1_constants_.
+    const Stage1Constants& c = stage1_constants_;
+    Stage1Row r;
+    r.two_pmin = c.two_pmin;
+    r.two_pmax = c.two_pmax;
+    r.minb2 = c.minb2;
+    r.reach0 = c.reach0;
+    r.tol_m = c.tol_m;
+    r.tol_rel = c.tol_rel;
+    r.tol_abs = c.tol_abs;
+    r.tol_d2 = c.tol_d2;
+    const Prepared& pa = prepared_[a];
+    const float* fa = &pair_f_[kPairFloats * static_cast<size_t>(a)];
+    r.ox = fa[0];
+    r.oy = fa[1];
+    r.zi = fa[2];
+    r.zzi = fa[3];
+    r.inv_pmin = fa[8];
+    r.inv_pmax = fa[9];
+    r.ux = dir_x_.data() + pa.dir_begin;
+    r.uy = dir_y_.data() + pa.dir_begin;
+    r.num_segments = pa.num_segments;
+    const int* overlap = overlap_.data() + overlap_begin_[a];
+    const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
+    num_pairs = Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap, overlap_begin_[a],
+                          pairs, num_pairs);
+    for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
+    num_cand_ = num_pairs;
+    return;
+  }
+#endif
 #if defined(__SSE2__)
   // The overlapping footprints b > a of row a (a few percent of the row):
   // overlap_[overlap_begin_[a], overlap_begin_[a + 1]), ascending; the flat
@@ -471,79 +558,53 @@ void CirclingFast::PairStage1(int a) {
   }
   // Stage 1, on all overlapping pairs: eq. (3)'s radius window and the
   // distance bounds.
-#if defined(SALIENT_CIRCLING_AVX)
-  if (HasAvx()) {
-    Stage1Row r;
-    r.ox = fa[0];
-    r.oy = fa[1];
-    r.zi = fa[2];
-    r.zzi = fa[3];
-    r.inv_pmin = static_cast<float>(pa.inv_2_pmin);
-    r.inv_pmax = static_cast<float>(pa.inv_2_pmax);
-    r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
-    r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
-    r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
-                                 std::max(0.0, o.min_baseline_m - tol_m));
-    r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
-    r.tol_m = tol_m;
-    r.tol_abs = tol_abs_f;
-    r.tol_rel = tol_rel_f;
-    r.tol_d2 = tol_d2_f;
-    r.ux = dir_x_.data() + pa.dir_begin;
-    r.uy = dir_y_.data() + pa.dir_begin;
-    r.num_segments = pa.num_segments;
-    num_pairs = Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap, overlap_begin_[a],
-                          pairs, num_pairs);
-  } else
-#endif
-    for (int q0 = 0; q0 < num_overlap; q0 += 4) {
-      __m128 bx = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0])]);
-      __m128 by = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 1])]);
-      __m128 zj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 2])]);
-      __m128 zzj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 3])]);
-      _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
-      const __m128 dx = _mm_sub_ps(bx, ox);
-      const __m128 dy = _mm_sub_ps(by, oy);
-      const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-      const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
-      const __m128 B = _mm_sub_ps(zj, zi);
-      const __m128 tol_t4 =
-          _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
-                     _mm_mul_ps(tol_d2, d2));
-      const __m128 t_hi =
-          _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
-      const __m128 t_lo =
-          _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
-                                _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
-                     tol_t4);
-      __m128 any = zero;
-      for (int s = 0; s < 4; ++s) {
-        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
-        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
-      }
-      for (int s = 4; s < pa.num_segments; ++s) {
-        const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
-                                    _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
-        any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
-      }
-      // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
-      const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
-      const __m128 bad_dz =
-          _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
-      const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
-      const __m128 ok = _mm_andnot_ps(
-          _mm_or_ps(bad_dz,
-                    _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
-          any);
-      // Branch-free compaction of the passing lanes (positions in overlap_);
-      // lanes past the row's end belong to the next row and are masked off.
-      const int valid = num_overlap - q0 >= 4 ? 15 : (1 << (num_overlap - q0)) - 1;
-      const int m = _mm_movemask_ps(ok) & valid;
-      for (int l = 0; l < 4; ++l) {
-        pairs[num_pairs] = overlap_begin_[a] + q0 + l;
-        num_pairs += (m >> l) & 1;
-      }
+  for (int q0 = 0; q0 < num_overlap; q0 += 4) {
+    __m128 bx = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0])]);
+    __m128 by = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 1])]);
+    __m128 zj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 2])]);
+    __m128 zzj = _mm_loadu_ps(&pair_f_[kPairFloats * static_cast<size_t>(overlap[q0 + 3])]);
+    _MM_TRANSPOSE4_PS(bx, by, zj, zzj);  // rows (x, y, z, z²) -> columns
+    const __m128 dx = _mm_sub_ps(bx, ox);
+    const __m128 dy = _mm_sub_ps(by, oy);
+    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+    const __m128 A = _mm_add_ps(_mm_sub_ps(zzi, zzj), d2);
+    const __m128 B = _mm_sub_ps(zj, zi);
+    const __m128 tol_t4 =
+        _mm_add_ps(_mm_add_ps(tol_abs, _mm_mul_ps(tol_rel, _mm_add_ps(_mm_add_ps(zzi, zzj), d2))),
+                   _mm_mul_ps(tol_d2, d2));
+    const __m128 t_hi =
+        _mm_add_ps(_mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmin, B)), inv_pmin), tol_t4);
+    const __m128 t_lo =
+        _mm_sub_ps(_mm_max_ps(_mm_sub_ps(zero, B),
+                              _mm_mul_ps(_mm_sub_ps(A, _mm_mul_ps(two_pmax, B)), inv_pmax)),
+                   tol_t4);
+    __m128 any = zero;
+    for (int s = 0; s < 4; ++s) {
+      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, ux[s]), _mm_mul_ps(dy, uy[s]));
+      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
     }
+    for (int s = 4; s < pa.num_segments; ++s) {
+      const __m128 t = _mm_add_ps(_mm_mul_ps(dx, _mm_set1_ps(dir_x_[pa.dir_begin + s])),
+                                  _mm_mul_ps(dy, _mm_set1_ps(dir_y_[pa.dir_begin + s])));
+      any = _mm_or_ps(any, _mm_and_ps(_mm_cmpgt_ps(t, t_lo), _mm_cmplt_ps(t, t_hi)));
+    }
+    // |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max, d ≥ min_baseline.
+    const __m128 dz = _mm_sub_ps(_mm_and_ps(B, abs_mask), tol_m4);
+    const __m128 bad_dz = _mm_and_ps(_mm_cmpgt_ps(dz, zero), _mm_cmpgt_ps(_mm_mul_ps(dz, dz), d2));
+    const __m128 reach = _mm_add_ps(_mm_add_ps(zi, zj), reach0);
+    const __m128 ok = _mm_andnot_ps(
+        _mm_or_ps(bad_dz,
+                  _mm_or_ps(_mm_cmplt_ps(d2, minb2), _mm_cmpgt_ps(d2, _mm_mul_ps(reach, reach)))),
+        any);
+    // Branch-free compaction of the passing lanes (positions in overlap_);
+    // lanes past the row's end belong to the next row and are masked off.
+    const int valid = num_overlap - q0 >= 4 ? 15 : (1 << (num_overlap - q0)) - 1;
+    const int m = _mm_movemask_ps(ok) & valid;
+    for (int l = 0; l < 4; ++l) {
+      pairs[num_pairs] = overlap_begin_[a] + q0 + l;
+      num_pairs += (m >> l) & 1;
+    }
+  }
 #else
   for (int q = overlap_begin_[a]; q < overlap_begin_[a + 1]; ++q) {
     pairs[num_pairs] = q;
@@ -860,16 +921,32 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes
   // overlap. All rows first: third footprints k > j come from rows i and j.
-  for (int a = 0; a < np; ++a) FillBoxRow(a);
+#if defined(SALIENT_CIRCLING_AVX)
+  const bool avx512 = HasAvx512();
+#else
+  const bool avx512 = false;
+#endif
+  if (!avx512) {
+    for (int a = 0; a < np; ++a) FillBoxRow(a);
+  }
   // The rows as ascending lists (CSR).
   int num_overlap = 0;
   overlap_begin_.resize(np + 1);
   for (int a = 0; a < np; ++a) {
-    if (static_cast<size_t>(num_overlap + np + 4) > overlap_.size()) {
-      overlap_.resize(2 * overlap_.size() + np + 4);
+    if (static_cast<size_t>(num_overlap + np + 16) > overlap_.size()) {
+      overlap_.resize(2 * overlap_.size() + np + 16);
     }
     overlap_begin_[a] = num_overlap;
-    const uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
+    uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
+#if defined(SALIENT_CIRCLING_AVX)
+    if (avx512) {  // the row and its list at once
+      num_overlap =
+          BoxRowAvx512(box_min_x_.data(), box_max_x_.data(), box_min_y_.data(), box_max_y_.data(),
+                       box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, np,
+                       words_, adj, overlap_.data(), num_overlap);
+      continue;
+    }
+#endif
     for (int word = (a + 1) >> 6; word < words_; ++word) {
       num_overlap = AppendBits(adj[word], word << 6, overlap_.data(), num_overlap);
     }
@@ -887,6 +964,7 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   out.circles.reserve(last_circles_);
   out.confirmers.reserve(last_confirmers_);
   num_cand_ = 0;
+  SetStage1Constants();
   for (int a = 0; a < np; ++a) PairStage1(a);
   FilterEq5();
   for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);

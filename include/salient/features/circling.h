@@ -123,6 +123,8 @@ class CirclingFast {
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
   void FillBoxRow(int a);
+  // Sets stage1_constants_ (after Prepare).
+  void SetStage1Constants();
   // Appends to the candidate pairs (cand_pos_, cand_row_) the footprints
   // b > a overlapping a that pass PairMayHaveCircle's tests in float
   // (conservative), ascending.
@@ -149,6 +151,10 @@ class CirclingFast {
   std::vector<int> cand_pos_, cand_row_;
   std::vector<uint64_t> cand_seg_;
   int num_cand_ = 0;
+  struct Stage1Constants {  // PairStage1's row-invariant float constants
+    float two_pmin, two_pmax, minb2, reach0, tol_m, tol_rel, tol_abs, tol_d2;
+  };
+  Stage1Constants stage1_constants_ = {};
   std::vector<float> dir4_;   // four segment directions (x, then y) per footprint, NaN-padded
   bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
   // Circles of pairs passing (g) and eq. (5), in output order, with their
