@@ -225,7 +225,8 @@ double MinPointDistanceChi2(const EkfSlam& ekf, const Vec2& z, const Mat2& R) {
 
 std::vector<int> Associate(const EkfSlam& ekf, LandmarkKind kind, const std::vector<Vec2>& z,
                            const std::vector<Mat2>& R, const AssociationOptions& o,
-                           const std::function<bool(int, int)>& compatible) {
+                           const std::function<bool(int, int)>& compatible,
+                           const std::function<bool(int, int)>& relevant) {
   assert(z.size() == R.size());
   const int m = static_cast<int>(z.size());
   std::vector<int> out(m, kNewLandmark);
@@ -251,6 +252,7 @@ std::vector<int> Associate(const EkfSlam& ekf, LandmarkKind kind, const std::vec
       c.d2 = (S(1, 1) * c.nu.x() * c.nu.x() - (S(0, 1) + S(1, 0)) * c.nu.x() * c.nu.y() +
               S(0, 0) * c.nu.y() * c.nu.y()) /
              det;
+      if (relevant && !relevant(i, l)) continue;
       if (c.d2 < min_d2[i]) min_d2[i] = c.d2;
       if (c.d2 >= o.gate_chi2) continue;
       if (compatible && !compatible(i, l)) continue;

@@ -154,11 +154,16 @@ void SlamRunner::Observe(double t, const std::vector<PointObservation>& points,
       const Vec2 u = (b - a) / L;
       const double ta = (TransformPoint(x0, lines[i].end_a) - a).dot(u);
       const double tb = (TransformPoint(x0, lines[i].end_b) - a).dot(u);
-      if (std::max(ta, tb) < -options_.line_max_gap_m ||
-          std::min(ta, tb) > L + options_.line_max_gap_m) {
-        return false;
-      }
+      return std::max(ta, tb) >= -options_.line_max_gap_m &&
+             std::min(ta, tb) <= L + options_.line_max_gap_m;
+    };
+    // A face seen from behind: the same landmark only on a tight match (a
+    // thin wall's other face), otherwise another object that neither gates
+    // nor makes the observation ambiguous.
+    auto front_or_thin = [&](int i, int l) {
       const int first_side = ekf_.landmark(l).side;
+      Vec2 a, b;
+      ekf_.line(l, &a, &b);
       if (first_side == 0 || SideOfLine(a, b, x0.translation()) == first_side) return true;
       Vec2 zp;
       Mat2 S;
@@ -167,7 +172,7 @@ void SlamRunner::Observe(double t, const std::vector<PointObservation>& points,
       return nu.dot(S.ldlt().solve(nu)) < options_.back_face_gate_chi2;
     };
     const std::vector<int> a =
-        Associate(ekf_, LandmarkKind::kLine, z, R, options_.association, overlap);
+        Associate(ekf_, LandmarkKind::kLine, z, R, options_.association, overlap, front_or_thin);
     for (size_t k = 0; k < a.size(); ++k) {
       if (a[k] >= 0) {
         add_pair(a[k], z[k], R[k], -1 - static_cast<int>(k));

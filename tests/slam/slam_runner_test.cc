@@ -347,6 +347,10 @@ TEST(SlamRunner, LineFacesAcrossAWallAreNotAssociated) {
   EXPECT_NEAR(r.map.lines[0].end_a.y(), 1.0, 0.02);
   EXPECT_NEAR(r.map.lines[0].end_b.y(), 1.0, 0.02);
   EXPECT_LT(ComputeAte(r.truth, r.slam).max, 0.05);
+  // ... and the face behind, neither associated nor ambiguous, starts its own.
+  ASSERT_EQ(r.map.lines.size(), 2u);
+  EXPECT_NEAR(r.map.lines[1].end_a.y(), 1.45, 0.02);
+  EXPECT_EQ(r.discarded, 0);
   // The other face of a thin wall is still the same landmark.
   EXPECT_EQ(run(1.0, SlamRunnerOptions{}.back_face_gate_chi2).map.lines.size(), 1u);
 }

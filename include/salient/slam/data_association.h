@@ -45,13 +45,17 @@ struct AssociationOptions {
 
 // Returns one entry per observation: a landmark index, kNewLandmark or
 // kDiscarded. Only landmarks of `kind` are candidates; `compatible(i, l)`
-// (optional) vetoes pairs (e.g. line overlap). Each landmark is used at
+// (optional) vetoes pairs (e.g. line overlap) but a vetoed landmark near the
+// observation still makes it ambiguous (kDiscarded); `relevant(i, l)`
+// (optional) false removes the pair altogether, nearness included (e.g. a
+// wall face seen from behind). Each landmark is used at
 // most once. Cost: O(observations × landmarks) gating with O(1) each (the
 // robot and landmark blocks of P only), then NN or JCBB on the compatible
 // pairs.
 std::vector<int> Associate(const EkfSlam& ekf, LandmarkKind kind, const std::vector<Vec2>& z,
                            const std::vector<Mat2>& R, const AssociationOptions& options,
-                           const std::function<bool(int, int)>& compatible = nullptr);
+                           const std::function<bool(int, int)>& compatible = nullptr,
+                           const std::function<bool(int, int)>& relevant = nullptr);
 
 // Returns the smallest squared Mahalanobis distance, in the plan frame,
 // between the point that observation z = (range, bearing) with covariance R
