@@ -26,7 +26,7 @@ constexpr double kBeamTolRad = 1e-9;
 // Margins of CirclingFast's centre-region boxes (rounding of the centre).
 constexpr double kAabbMarginRad = 1e-6;
 constexpr double kAabbMarginM = 1e-6;
-// CandidateRow's float form of eq. (5) tests the centre against beam j
+// FilterEq5's float form of eq. (5) tests the centre against beam j
 // widened by this angle (far more than the float rounding of the normals).
 constexpr double kBeamPretestRad = 1e-3;
 
@@ -276,6 +276,9 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const CirclingOptions& o = options_;
   prepared_.clear();
   prepared_box_.clear();
+  origin_x_.clear();
+  origin_y_.clear();
+  range_.clear();
   dirs_.clear();
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
   // recomputed only when the beam width changes (one sin/cos per footprint).
@@ -361,6 +364,9 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     }
     prepared_.push_back(p);
     prepared_box_.push_back(pb);
+    origin_x_.push_back(p.origin.x());
+    origin_y_.push_back(p.origin.y());
+    range_.push_back(p.range_m);
   }
   // Float SoA copies, padded to whole 64-bit words with boxes that overlap
   // nothing.
@@ -369,8 +375,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const float inf = std::numeric_limits<float>::infinity();
   for (std::vector<float>* v : {&box_min_x_, &box_min_y_}) v->assign(padded, inf);
   for (std::vector<float>* v : {&box_max_x_, &box_max_y_}) v->assign(padded, -inf);
-  // (x, y, z, z², n+, n−) per footprint for CandidateRow, then one all-NaN
-  // entry.
+  // (x, y, z, z², n+, n−, 1/(2(z + p)) ×2, 0, 0) per footprint for the float
+  // pair tests, then one all-NaN entry.
   pair_f_.assign(kPairFloats * static_cast<size_t>(np + 1),
                  std::numeric_limits<float>::quiet_NaN());
   dir4_.assign(8 * static_cast<size_t>(np + 1), std::numeric_limits<float>::quiet_NaN());
@@ -509,11 +515,10 @@ void CirclingFast::PairStage1(int a) {
   // the last block of four or eight can be read whole.
   const int* overlap = overlap_.data() + overlap_begin_[a];
   const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
-  // Four of them at a time (gathered from pair_f_ and transposed):
-  // PairMayHaveCircle's tests in float, each widened by a margin far above
-  // the float rounding (relative 1e-7 of values ≤ (2 r_max + 2 p_max)²), so
-  // that a pair the exact tests accept is never dropped, and then eq. (5)
-  // (below). ProcessPair repeats the exact tests.
+  // Four (SSE) or eight (AVX) of them at a time, gathered from pair_f_ and
+  // transposed: PairMayHaveCircle's tests in float, each widened by a margin
+  // far above the float rounding, so that a pair the exact tests accept is
+  // never dropped (FilterEq5 and ProcessPair follow).
   const CirclingOptions& o = options_;
   const Prepared& pa = prepared_[a];
   const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
@@ -623,11 +628,12 @@ void CirclingFast::FilterEq5() {
     const int np = static_cast<int>(prepared_.size());
     const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
     const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
-    // PairStage1's window test again (same tolerances), then eq. (5):
-    // Eq. (5) in float: R_f = num_f / den_f of eq. (3) (num = A − 2 z_i t,
+    // Per segment, PairStage1's window test again (same tolerances), then
+    // eq. (5) in float: R_f = num_f / den_f of eq. (3) (num = A − 2 z_i t,
     // den = 2 (t + B)) and the centre o_i + (z_i + R_f) u against the widened
     // beam j's edge normals n± (Prepare). With |num_f − num| ≤ δn and
-    // |den_f − den| ≤ δd (the margins above), R_f − R = (num_f − num)/den_f
+    // |den_f − den| ≤ δd (δn = 1e-4 + 4e-6 span², δd = 1e-4 + 4e-6 span,
+    // ~60× the float rounding of values ≤ span² resp. span), R_f − R = (num_f − num)/den_f
     // + R (den − den_f)/den_f, so |R_f − R| ≤ (δn + p_max δd)/den_f for an
     // accepted R < p_max: the centre moves by at most that, plus tol_m for the
     // rounding of the coordinates and of n±·(centre − o_j). A pair is kept
@@ -807,8 +813,8 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
       // TestThirdFootprints.
       if (shared_begin < 0) {
         shared_begin = num_shared_;
-        if (static_cast<size_t>(num_shared_ + words_ * 64 + 4) > shared_.size()) {
-          shared_.resize(2 * shared_.size() + words_ * 64 + 4);
+        if (static_cast<size_t>(num_shared_ + words_ * 64 + 16) > shared_.size()) {
+          shared_.resize(2 * shared_.size() + words_ * 64 + 16);
         }
         const int w0 = (b + 1) >> 6;
         for (int word = w0; word < words_; ++word) {
@@ -822,6 +828,46 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   }
 }
 
+#if defined(SALIENT_CIRCLING_AVX)
+// TestThirdFootprints' squared (i) pass eight k at a time (the same double
+// operations lane by lane, so the same (circle, k) pass), kept pairs
+// compress-stored in order. `shared` is readable eight entries past each
+// list (masked lanes are not loaded).
+__attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx512(
+    const CircleCand* cands, int num_cands, const int* shared, const double* ox, const double* oy,
+    const double* z, double sigma, int* tri_circle, int* tri_k) {
+  const __m512d sig = _mm512_set1_pd(sigma);
+  const __m512d zero = _mm512_setzero_pd();
+  int n = 0;
+  for (int ci = 0; ci < num_cands; ++ci) {
+    const CircleCand& c = cands[ci];
+    const __m512d cx = _mm512_set1_pd(c.center.x()), cy = _mm512_set1_pd(c.center.y());
+    const __m512d radius = _mm512_set1_pd(c.radius_m);
+    const __m512i circle = _mm512_set1_epi32(ci);
+    for (int q = c.shared_begin; q < c.shared_end; q += 8) {
+      const __mmask8 valid = c.shared_end - q >= 8
+                                 ? static_cast<__mmask8>(0xff)
+                                 : static_cast<__mmask8>((1u << (c.shared_end - q)) - 1);
+      const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(shared + q));
+      const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, k, ox, 8));
+      const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, k, oy, 8));
+      const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, k, z, 8);
+      const __m512d dist2 = _mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vy, vy));
+      const __m512d lo = _mm512_sub_pd(_mm512_add_pd(radius, zk), sig);
+      const __m512d hi = _mm512_add_pd(_mm512_add_pd(radius, zk), sig);
+      const __mmask8 below_hi = _mm512_cmp_pd_mask(dist2, _mm512_mul_pd(hi, hi), _CMP_LT_OQ);
+      const __mmask8 lo_pos = _mm512_cmp_pd_mask(lo, zero, _CMP_GT_OQ);
+      const __mmask8 above_lo = _mm512_cmp_pd_mask(dist2, _mm512_mul_pd(lo, lo), _CMP_GT_OQ);
+      const __mmask8 pass = below_hi & static_cast<__mmask8>(~lo_pos | above_lo) & valid;
+      _mm512_mask_compressstoreu_epi32(tri_k + n, pass, _mm512_castsi256_si512(k));
+      _mm512_mask_compressstoreu_epi32(tri_circle + n, pass, circle);
+      n += __builtin_popcount(pass);
+    }
+  }
+  return n;
+}
+#endif
+
 void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   const CirclingOptions& o = options_;
   const double minb2 = o.min_baseline_m * o.min_baseline_m;
@@ -830,24 +876,31 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   // (circle, shared k), without branches: (circle, k) kept in order.
   size_t total = 0;
   for (const CircleCand& c : circle_cands_) total += c.shared_end - c.shared_begin;
-  tri_circle_.resize(total + 1);
-  tri_k_.resize(total + 1);
+  tri_circle_.resize(total + 16);
+  tri_k_.resize(total + 16);
   int n = 0;
-  for (int ci = 0; ci < static_cast<int>(circle_cands_.size()); ++ci) {
-    const CircleCand& c = circle_cands_[ci];
-    for (int q = c.shared_begin; q < c.shared_end; ++q) {
-      const int k = shared_[q];
-      const Prepared& pk = prepared_[k];
-      const Vec2 v = c.center - pk.origin;
-      // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
-      const double dist2 = v.squaredNorm();
-      const double lo = c.radius_m + pk.range_m - o.sigma_m;
-      const double hi = c.radius_m + pk.range_m + o.sigma_m;
-      tri_circle_[n] = ci;
-      tri_k_[n] = k;
-      n += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+#if defined(SALIENT_CIRCLING_AVX)
+  if (HasAvx512()) {
+    n = SquaredTangencyAvx512(circle_cands_.data(), static_cast<int>(circle_cands_.size()),
+                              shared_.data(), origin_x_.data(), origin_y_.data(), range_.data(),
+                              o.sigma_m, tri_circle_.data(), tri_k_.data());
+  } else
+#endif
+    for (int ci = 0; ci < static_cast<int>(circle_cands_.size()); ++ci) {
+      const CircleCand& c = circle_cands_[ci];
+      for (int q = c.shared_begin; q < c.shared_end; ++q) {
+        const int k = shared_[q];
+        const Prepared& pk = prepared_[k];
+        const Vec2 v = c.center - pk.origin;
+        // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
+        const double dist2 = v.squaredNorm();
+        const double lo = c.radius_m + pk.range_m - o.sigma_m;
+        const double hi = c.radius_m + pk.range_m + o.sigma_m;
+        tri_circle_[n] = ci;
+        tri_k_[n] = k;
+        n += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+      }
     }
-  }
   // Then the exact tests ((i), the third beam, the baselines), compacted the
   // same way, and the support of each circle.
   support_.assign(circle_cands_.size(), 0);

@@ -19,17 +19,22 @@
 // different positions (≥ 48 mm apart on the Pioneer ring) and are used.
 //
 // Two implementations with identical output (same circles, same order):
-// CirclingReference is the literal loop (the test oracle); CirclingFast bounds,
-// per footprint, the annular sector that holds every circle centre it can
-// take part in (radii z + p_min − σ … z + p_max + σ inside the beam), tests
-// every pair's boxes for overlap four at a time in float (boxes rounded
-// outwards) into an upper-triangular bit matrix (np²/8 bytes), rejects most
-// overlapping pairs with a vectorised float form (conservative margins) of
-// eq. (3)'s radius window on the φ1 segments (rotated beam axes, no sin/cos;
-// ProcessPair repeats the exact double tests), visits the surviving pairs (i < j) in
-// input order (so circles come out in the reference order without sorting)
-// and takes third footprints k > j from the bits shared by rows i and j
-// (the centre lies in all three boxes).
+// CirclingReference is the literal loop (the test oracle); CirclingFast
+//  1. bounds, per footprint, the annular sector that holds every circle
+//     centre it can take part in (radii z + p_min − σ … z + p_max + σ inside
+//     the beam) by a box, and tests every pair's boxes for overlap in float
+//     (boxes rounded outwards; SSE, AVX or AVX-512 chosen at run time) into
+//     an upper-triangular bit matrix (np²/8 bytes) and its rows as lists;
+//  2. rejects most overlapping pairs with vectorised float forms of eq. (3)'s
+//     radius window on the φ1 segments (PairStage1) and of eq. (5)
+//     (FilterEq5), both with conservative margins, which also name the
+//     segments that may pass;
+//  3. repeats the exact double tests on the surviving pairs (i < j) in input
+//     order (ProcessPair), so circles come out in the reference order
+//     without sorting;
+//  4. takes third footprints k > j from the footprints overlapping both i
+//     and j (the centre lies in all three boxes) and tests them for all
+//     circles in flat loops (TestThirdFootprints).
 #ifndef SALIENT_FEATURES_CIRCLING_H_
 #define SALIENT_FEATURES_CIRCLING_H_
 
@@ -110,15 +115,20 @@ class CirclingFast {
   };
 
   void Prepare(const std::vector<Footprint>& footprints);
-  // Circles of the ordered pair (i = prepared a, j = prepared b = overlap_[pos],
-  // a < b), appended to `out`.
+  // Appends the circles of the ordered pair (i = prepared a, j = prepared
+  // b = overlap_[pos], a < b) that pass (g) and eq. (5) to circle_cands_.
   // Only the segments s < 64 whose bit is set in `segments` are tried (a
   // superset of those with circles); segments ≥ 64 all.
-  // Appends the pair's circles passing (g) and eq. (5) to circle_cands_.
   void ProcessPair(int a, int pos, uint64_t segments);
   // Third footprints of all circle_cands_ (h)–(j): appends the circles with
   // support to `out`, in order.
   void TestThirdFootprints(CircleCloud* out);
+  struct CircleCand;
+  // TestThirdFootprints' squared pass with AVX-512 (only called when the CPU
+  // has it); returns the number of kept (circle, k).
+  static int SquaredTangencyAvx512(const CircleCand* cands, int num_cands, const int* shared,
+                                   const double* ox, const double* oy, const double* z,
+                                   double sigma, int* tri_circle, int* tri_k);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
@@ -136,7 +146,8 @@ class CirclingFast {
   CirclingOptions options_;
   std::vector<Prepared> prepared_;  // in input order
   std::vector<PreparedBox> prepared_box_;
-  std::vector<Vec2> dirs_;  // segment directions φ1 (unit vectors)
+  std::vector<double> origin_x_, origin_y_, range_;  // prepared_ as SoA
+  std::vector<Vec2> dirs_;                           // segment directions φ1 (unit vectors)
   // Upper-triangular overlap matrix of the prepared footprints' boxes (bit
   // b of row a set for overlapping b > a), one row of words_ 64-bit words
   // per footprint (np²/8 bytes).
@@ -155,7 +166,8 @@ class CirclingFast {
     float two_pmin, two_pmax, minb2, reach0, tol_m, tol_rel, tol_abs, tol_d2;
   };
   Stage1Constants stage1_constants_ = {};
-  std::vector<float> dir4_;   // four segment directions (x, then y) per footprint, NaN-padded
+  // Four segment directions (x, then y) per footprint, NaN-padded.
+  std::vector<float> dir4_;
   bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
   // Circles of pairs passing (g) and eq. (5), in output order, with their
   // third-footprint candidates shared_[shared_begin, shared_end) (k > j
@@ -175,7 +187,9 @@ class CirclingFast {
   // filters: boxes rounded outwards, origins relative to the first prepared
   // footprint. They only reject pairs the exact tests would reject.
   std::vector<float> box_min_x_, box_max_x_, box_min_y_, box_max_y_;
-  std::vector<float> pair_f_;         // (x, y, z, z², n+, n−) per footprint, origins relative
+  // (x, y, z, z², n+, n−, 1/(2(z + p_min)), 1/(2(z + p_max)), 0, 0) per
+  // footprint, origins relative, then one all-NaN entry.
+  std::vector<float> pair_f_;
   std::vector<float> dir_x_, dir_y_;  // dirs_ as floats
   double coord_tol_ = 0.0;            // error bound of pair_f_'s coordinate differences
   std::vector<Vec2> seg_rot_;         // Prepare's rotations (reused)
