@@ -10,7 +10,12 @@
 #include <emmintrin.h>
 #endif
 #if defined(__SSE2__) && defined(__GNUC__) && defined(__x86_64__)
+// GCC 12's AVX-512 headers trip -Wmaybe-uninitialized on their own
+// _mm512_undefined_ps() (a self-initialised placeholder); not our code.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #define SALIENT_CIRCLING_AVX 1  // AVX box pass, chosen at run time
 #endif
 
@@ -187,6 +192,194 @@ __attribute__((target("avx512f,popcnt"))) int BoxRowAvx512(const float* min_x, c
     adj[word] = bits;
   }
   return n;
+}
+
+// Records (x, y, z, z²) of footprints index[0], index[4], index[8],
+// index[12] in the four 128-bit lanes.
+__attribute__((target("avx512f"))) inline __m512 Rows4(const float* pair_f, int floats,
+                                                       const int* index) {
+  __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(pair_f + floats * index[0]));
+  v = _mm512_insertf32x4(v, _mm_loadu_ps(pair_f + floats * index[4]), 1);
+  v = _mm512_insertf32x4(v, _mm_loadu_ps(pair_f + floats * index[8]), 2);
+  return _mm512_insertf32x4(v, _mm_loadu_ps(pair_f + floats * index[12]), 3);
+}
+
+// Stage1Avx sixteen pairs at a time (the same float operations lane by
+// lane, so the same pairs pass); passing positions compress-stored.
+__attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, const float* pair_f,
+                                                           int floats, const int* overlap,
+                                                           int num_overlap, int first_pos,
+                                                           int* pairs, int num_pairs) {
+  const __m512 ox = _mm512_set1_ps(r.ox), oy = _mm512_set1_ps(r.oy);
+  const __m512 zi = _mm512_set1_ps(r.zi), zzi = _mm512_set1_ps(r.zzi);
+  const __m512 inv_pmin = _mm512_set1_ps(r.inv_pmin), inv_pmax = _mm512_set1_ps(r.inv_pmax);
+  const __m512 two_pmin = _mm512_set1_ps(r.two_pmin), two_pmax = _mm512_set1_ps(r.two_pmax);
+  const __m512 minb2 = _mm512_set1_ps(r.minb2), reach0 = _mm512_set1_ps(r.reach0);
+  const __m512 tol_m = _mm512_set1_ps(r.tol_m), tol_abs = _mm512_set1_ps(r.tol_abs);
+  const __m512 tol_rel = _mm512_set1_ps(r.tol_rel), tol_d2 = _mm512_set1_ps(r.tol_d2);
+  const __m512 zero = _mm512_setzero_ps();
+  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (int q0 = 0; q0 < num_overlap; q0 += 16) {
+    // Past the row's end: masked off (the entries there are valid indices;
+    // `overlap` is readable 15 entries past the end).
+    const __mmask16 valid =
+        num_overlap - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (num_overlap - q0)) - 1);
+    const __m512 r0 = Rows4(pair_f, floats, overlap + q0);
+    const __m512 r1 = Rows4(pair_f, floats, overlap + q0 + 1);
+    const __m512 r2 = Rows4(pair_f, floats, overlap + q0 + 2);
+    const __m512 r3 = Rows4(pair_f, floats, overlap + q0 + 3);
+    const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
+    const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
+    const __m512 bx = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+    const __m512 by = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m512 zj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+    const __m512 zzj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+    const __m512 dx = _mm512_sub_ps(bx, ox);
+    const __m512 dy = _mm512_sub_ps(by, oy);
+    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+    const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
+    const __m512 B = _mm512_sub_ps(zj, zi);
+    const __m512 tol_t = _mm512_add_ps(
+        _mm512_add_ps(tol_abs, _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
+        _mm512_mul_ps(tol_d2, d2));
+    const __m512 t_hi =
+        _mm512_add_ps(_mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+    const __m512 t_lo = _mm512_sub_ps(
+        _mm512_max_ps(_mm512_sub_ps(zero, B),
+                      _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
+        tol_t);
+    __mmask16 any = 0;
+    for (int s = 0; s < r.num_segments; ++s) {
+      const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, _mm512_set1_ps(r.ux[s])),
+                                     _mm512_mul_ps(dy, _mm512_set1_ps(r.uy[s])));
+      any |= _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+    }
+    // |B| − tol_m as max(B, −B) − tol_m (the same value).
+    const __m512 dz = _mm512_sub_ps(_mm512_max_ps(B, _mm512_sub_ps(zero, B)), tol_m);
+    const __mmask16 bad_dz = _mm512_cmp_ps_mask(dz, zero, _CMP_GT_OQ) &
+                             _mm512_cmp_ps_mask(_mm512_mul_ps(dz, dz), d2, _CMP_GT_OQ);
+    const __m512 reach = _mm512_add_ps(_mm512_add_ps(zi, zj), reach0);
+    const __mmask16 bad_d = _mm512_cmp_ps_mask(d2, minb2, _CMP_LT_OQ) |
+                            _mm512_cmp_ps_mask(d2, _mm512_mul_ps(reach, reach), _CMP_GT_OQ);
+    const __mmask16 ok = any & static_cast<__mmask16>(~(bad_dz | bad_d)) & valid;
+    _mm512_mask_compressstoreu_epi32(pairs + num_pairs, ok,
+                                     _mm512_add_epi32(_mm512_set1_epi32(first_pos + q0), lanes));
+    num_pairs += __builtin_popcount(ok);
+  }
+  return num_pairs;
+}
+
+// The float constants of FilterEq5.
+struct Eq5Constants {
+  float r_err, min_den, tol_rel, tol_abs, tol_d2, two_pmin, two_pmax, tol_m;
+};
+
+// Transposes rows (4 floats at base + stride · index[l], l < 16) into four
+// vectors of 16 lanes (columns 0…3).
+__attribute__((target("avx512f"))) inline void Columns16(const float* base, int stride,
+                                                         const int* index, __m512* c0, __m512* c1,
+                                                         __m512* c2, __m512* c3) {
+  __m512 r[4];
+  for (int l = 0; l < 4; ++l) {
+    __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(base + stride * index[l]));
+    v = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 4]), 1);
+    v = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 8]), 2);
+    r[l] = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 12]), 3);
+  }
+  const __m512 t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
+  const __m512 t2 = _mm512_unpacklo_ps(r[2], r[3]), t3 = _mm512_unpackhi_ps(r[2], r[3]);
+  *c0 = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+  *c1 = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+  *c2 = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+  *c3 = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+
+// FilterEq5's SSE loop sixteen pairs at a time (the same float operations
+// lane by lane, so the same pairs and segments pass), compacting in place;
+// returns the kept count. The arrays are readable 15 entries past n (all-NaN
+// padding entries).
+__attribute__((target("avx512f,popcnt"))) int FilterEq5Avx512(const Eq5Constants& k,
+                                                              const float* pair_f, int floats,
+                                                              const float* dir4, const int* overlap,
+                                                              int n, int* cand_pos, int* cand_row,
+                                                              uint64_t* cand_seg) {
+  const __m512 r_err = _mm512_set1_ps(k.r_err), min_den = _mm512_set1_ps(k.min_den);
+  const __m512 tol_rel = _mm512_set1_ps(k.tol_rel), tol_abs = _mm512_set1_ps(k.tol_abs);
+  const __m512 tol_d2 = _mm512_set1_ps(k.tol_d2), tol_m = _mm512_set1_ps(k.tol_m);
+  const __m512 two_pmin = _mm512_set1_ps(k.two_pmin), two_pmax = _mm512_set1_ps(k.two_pmax);
+  const __m512 two = _mm512_set1_ps(2.0f), one = _mm512_set1_ps(1.0f);
+  const __m512 zero = _mm512_setzero_ps();
+  int kept = 0;
+  for (int q0 = 0; q0 < n; q0 += 16) {
+    const __mmask16 valid = n - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (n - q0)) - 1);
+    int pos[16], row[16], col[16];
+    for (int l = 0; l < 16; ++l) {
+      pos[l] = cand_pos[q0 + l];
+      row[l] = cand_row[q0 + l];
+      col[l] = overlap[pos[l]];
+    }
+    __m512 bx, by, zj, zzj, npx, npy, nmx, nmy, ox, oy, zi, zzi, inv_pmin, inv_pmax, p0, p1;
+    Columns16(pair_f, floats, col, &bx, &by, &zj, &zzj);
+    Columns16(pair_f + 4, floats, col, &npx, &npy, &nmx, &nmy);
+    Columns16(pair_f, floats, row, &ox, &oy, &zi, &zzi);
+    Columns16(pair_f + 8, floats, row, &inv_pmin, &inv_pmax, &p0, &p1);
+    __m512 ux[4], uy[4];
+    Columns16(dir4, 8, row, &ux[0], &ux[1], &ux[2], &ux[3]);
+    Columns16(dir4 + 4, 8, row, &uy[0], &uy[1], &uy[2], &uy[3]);
+    const __m512 dx = _mm512_sub_ps(bx, ox);
+    const __m512 dy = _mm512_sub_ps(by, oy);
+    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+    const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
+    const __m512 B = _mm512_sub_ps(zj, zi);
+    const __m512 tol_t = _mm512_add_ps(
+        _mm512_add_ps(tol_abs, _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
+        _mm512_mul_ps(tol_d2, d2));
+    const __m512 t_hi =
+        _mm512_add_ps(_mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+    const __m512 t_lo = _mm512_sub_ps(
+        _mm512_max_ps(_mm512_sub_ps(zero, B),
+                      _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
+        tol_t);
+    const __m512 cp =
+        _mm512_sub_ps(zero, _mm512_add_ps(_mm512_mul_ps(npx, dx), _mm512_mul_ps(npy, dy)));
+    const __m512 cm =
+        _mm512_sub_ps(zero, _mm512_add_ps(_mm512_mul_ps(nmx, dx), _mm512_mul_ps(nmy, dy)));
+    __mmask16 any = 0;
+    __m512i seg = _mm512_setzero_si512();
+    for (int s = 0; s < 4; ++s) {
+      const __m512 sx = ux[s], sy = uy[s];
+      const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, sx), _mm512_mul_ps(dy, sy));
+      const __mmask16 in_window =
+          _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+      const __m512 den = _mm512_mul_ps(two, _mm512_add_ps(t, B));
+      const __m512 num = _mm512_sub_ps(A, _mm512_mul_ps(_mm512_mul_ps(two, zi), t));
+      const __m512 inv_den = _mm512_div_ps(one, den);
+      const __m512 reach_c = _mm512_add_ps(zi, _mm512_mul_ps(num, inv_den));
+      const __m512 lim = _mm512_sub_ps(zero, _mm512_add_ps(tol_m, _mm512_mul_ps(r_err, inv_den)));
+      const __m512 fp = _mm512_add_ps(
+          cp,
+          _mm512_mul_ps(reach_c, _mm512_add_ps(_mm512_mul_ps(npx, sx), _mm512_mul_ps(npy, sy))));
+      const __m512 fm = _mm512_add_ps(
+          cm,
+          _mm512_mul_ps(reach_c, _mm512_add_ps(_mm512_mul_ps(nmx, sx), _mm512_mul_ps(nmy, sy))));
+      const __mmask16 in_beam =
+          _mm512_cmp_ps_mask(den, min_den, _CMP_LE_OQ) |
+          (_mm512_cmp_ps_mask(fp, lim, _CMP_GE_OQ) & _mm512_cmp_ps_mask(fm, lim, _CMP_GE_OQ));
+      const __mmask16 pass = in_window & in_beam;
+      any |= pass;
+      seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(1 << s));
+    }
+    const __mmask16 m = any & valid;
+    int segs[16];
+    _mm512_storeu_si512(segs, seg);
+    for (int l = 0; l < 16; ++l) {  // in place: kept ≤ q0 + l, already read
+      cand_pos[kept] = pos[l];
+      cand_row[kept] = row[l];
+      cand_seg[kept] = static_cast<uint32_t>(segs[l]);
+      kept += (m >> l) & 1;
+    }
+  }
+  return kept;
 }
 
 bool HasAvx512() {
@@ -501,8 +694,10 @@ void CirclingFast::PairStage1(int a) {
     r.num_segments = pa.num_segments;
     const int* overlap = overlap_.data() + overlap_begin_[a];
     const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
-    num_pairs = Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap, overlap_begin_[a],
-                          pairs, num_pairs);
+    num_pairs = HasAvx512() ? Stage1Avx512(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
+                                           overlap_begin_[a], pairs, num_pairs)
+                            : Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
+                                        overlap_begin_[a], pairs, num_pairs);
     for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
     num_cand_ = num_pairs;
     return;
@@ -511,8 +706,8 @@ void CirclingFast::PairStage1(int a) {
 #if defined(__SSE2__)
   // The overlapping footprints b > a of row a (a few percent of the row):
   // overlap_[overlap_begin_[a], overlap_begin_[a + 1]), ascending; the flat
-  // list ends with seven entries np (the all-NaN entry of pair_f_), so that
-  // the last block of four or eight can be read whole.
+  // list ends with fifteen entries np (the all-NaN entry of pair_f_), so
+  // that the last block of four, eight or sixteen can be read whole.
   const int* overlap = overlap_.data() + overlap_begin_[a];
   const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
   // Four (SSE) or eight (AVX) of them at a time, gathered from pair_f_ and
@@ -654,13 +849,29 @@ void CirclingFast::FilterEq5() {
     const __m128 two_pmax = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m));
     const __m128 tol_m4 = _mm_set1_ps(tol_m);
     const __m128 zero = _mm_setzero_ps();
-    // Four pairs at a time from the flat list (any rows); padding lanes use
-    // the all-NaN entries np and pass nothing.
+    // Four (SSE) or sixteen (AVX-512) pairs at a time from the flat list (any
+    // rows); padding lanes use the all-NaN entries np and pass nothing.
     const int n = num_cand_;
-    for (int l = 0; l < 3; ++l) {
+    for (int l = 0; l < 15; ++l) {
       cand_pos_[n + l] = overlap_begin_[np];
       cand_row_[n + l] = np;
     }
+#if defined(SALIENT_CIRCLING_AVX)
+    if (HasAvx512()) {
+      Eq5Constants k;
+      k.r_err = static_cast<float>(delta_num + o.p_max_m * delta_den);
+      k.min_den = static_cast<float>(10.0 * delta_den);
+      k.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
+      k.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
+      k.tol_d2 = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
+      k.two_pmin = static_cast<float>(2.0 * o.p_min_m);
+      k.two_pmax = static_cast<float>(2.0 * o.p_max_m);
+      k.tol_m = tol_m;
+      num_cand_ = FilterEq5Avx512(k, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(), n,
+                                  cand_pos_.data(), cand_row_.data(), seg_out);
+      return;
+    }
+#endif
     int kept = 0;
     for (int q0 = 0; q0 < n; q0 += 4) {
       int pos[4], row[4];
@@ -1006,11 +1217,11 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   }
   overlap_.resize(num_overlap);
   overlap_begin_[np] = static_cast<int>(overlap_.size());
-  overlap_.insert(overlap_.end(), 7, np);
+  overlap_.insert(overlap_.end(), 15, np);
   // Candidate pairs: at most all overlapping pairs, plus padding.
-  cand_pos_.resize(overlap_.size() + 8);
-  cand_row_.resize(overlap_.size() + 8);
-  cand_seg_.resize(overlap_.size() + 8);
+  cand_pos_.resize(overlap_.size() + 16);
+  cand_row_.resize(overlap_.size() + 16);
+  cand_seg_.resize(overlap_.size() + 16);
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
