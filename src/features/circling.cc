@@ -468,11 +468,36 @@ CirclingFast::CirclingFast(const CirclingOptions& options) : options_(options) {
 void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const CirclingOptions& o = options_;
   prepared_.clear();
-  prepared_box_.clear();
   origin_x_.clear();
   origin_y_.clear();
   range_.clear();
   dirs_.clear();
+  dir_x_.clear();
+  dir_y_.clear();
+  // Float copies for the vectorised tests, sized for all footprints (the
+  // prepared ones are a prefix) and filled in the same pass. Origins are
+  // relative to the first prepared footprint. Boxes are padded to whole
+  // 64-bit words with boxes that overlap nothing; pair_f_ and dir4_ entries
+  // past the last prepared footprint (at least one) stay NaN.
+  const int n = static_cast<int>(fp.size());
+  Vec2 ref = Vec2::Zero();
+  for (const Footprint& f : fp) {
+    if (InRange(f, o)) {
+      ref = f.origin;
+      break;
+    }
+  }
+  const size_t padded = static_cast<size_t>(std::max(64 * ((n + 63) / 64), 8));
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::vector<float>* v : {&box_min_x_, &box_min_y_}) v->assign(padded, inf);
+  for (std::vector<float>* v : {&box_max_x_, &box_max_y_}) v->assign(padded, -inf);
+  // (x, y, z, z², n+, n−, 1/(2(z + p)) ×2, 0, 0) per footprint for the float
+  // pair tests.
+  pair_f_.assign(kPairFloats * static_cast<size_t>(n + 1), nan);
+  dir4_.assign(8 * static_cast<size_t>(n + 1), nan);  // ≤ 4 directions (x, then y)
+  int max_segments = 0;
+  double max_coord = 0.0;
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
   // recomputed only when the beam width changes (one sin/cos per footprint).
   double cached_beam = -1.0;
@@ -512,10 +537,20 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     p.inv_2_pmax = 0.5 / (f.range_m + o.p_max_m);
     p.num_segments = static_cast<int>(seg_rot.size());
     p.dir_begin = static_cast<int>(dirs_.size());
+    const int a = static_cast<int>(prepared_.size());
     for (const Vec2& r : seg_rot) {
-      dirs_.emplace_back(p.axis.x() * r.x() - p.axis.y() * r.y(),
-                         p.axis.x() * r.y() + p.axis.y() * r.x());
+      const Vec2 u(p.axis.x() * r.x() - p.axis.y() * r.y(),
+                   p.axis.x() * r.y() + p.axis.y() * r.x());
+      const int s = static_cast<int>(dirs_.size()) - p.dir_begin;
+      if (s < 4) {
+        dir4_[8 * static_cast<size_t>(a) + s] = static_cast<float>(u.x());
+        dir4_[8 * static_cast<size_t>(a) + 4 + s] = static_cast<float>(u.y());
+      }
+      dirs_.push_back(u);
+      dir_x_.push_back(static_cast<float>(u.x()));
+      dir_y_.push_back(static_cast<float>(u.y()));
     }
+    max_segments = std::max(max_segments, p.num_segments);
     // Bounding box of the region every circle centre involving this
     // footprint lies in: the annular sector o + ρ·dir(φ), ρ ∈ [z + p_min − σ,
     // z + p_max + σ], |φ − axis| ≤ β/2 (as first, second or third footprint).
@@ -540,77 +575,43 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     if (-ax >= cos_edge) lo_x = std::min(lo_x, ox - r_out);
     if (ay >= cos_edge) hi_y = std::max(hi_y, oy + r_out);
     if (-ay >= cos_edge) lo_y = std::min(lo_y, oy - r_out);
-    PreparedBox pb;
-    pb.box_min = Vec2(lo_x - kAabbMarginM, lo_y - kAabbMarginM);
-    pb.box_max = Vec2(hi_x + kAabbMarginM, hi_y + kAabbMarginM);
+    box_min_x_[a] = FloatDown(lo_x - kAabbMarginM - ref.x());
+    box_min_y_[a] = FloatDown(lo_y - kAabbMarginM - ref.y());
+    box_max_x_[a] = FloatUp(hi_x + kAabbMarginM - ref.x());
+    box_max_y_[a] = FloatUp(hi_y + kAabbMarginM - ref.y());
     p.index = idx;
     // Inward normals of the edges of beam j widened to β/2 + kBeamPretestRad,
     // n+ = (sin(θ + h), −cos(θ + h)) and n− = (−sin(θ − h), cos(θ − h)):
     // a direction w is inside the widened beam iff n+·w ≥ 0 and n−·w ≥ 0
     // (h < 90°; wider beams get zero normals, which accept everything).
-    pb.pretest_normals.setZero();
+    double normals[4] = {0.0, 0.0, 0.0, 0.0};
     if (pretest_half < 0.5 * kPi - 1e-3) {
       const double ca = p.axis.x(), sa = p.axis.y();
       const double ch = pretest_rot.x(), sh = pretest_rot.y();
-      pb.pretest_normals << sa * ch + ca * sh, -(ca * ch - sa * sh), -(sa * ch - ca * sh),
-          ca * ch + sa * sh;
+      normals[0] = sa * ch + ca * sh;
+      normals[1] = -(ca * ch - sa * sh);
+      normals[2] = -(sa * ch - ca * sh);
+      normals[3] = ca * ch + sa * sh;
     }
+    float* pf = &pair_f_[kPairFloats * static_cast<size_t>(a)];
+    max_coord = std::max({max_coord, std::abs(ox - ref.x()), std::abs(oy - ref.y())});
+    pf[0] = static_cast<float>(ox - ref.x());
+    pf[1] = static_cast<float>(oy - ref.y());
+    pf[2] = static_cast<float>(p.range_m);
+    pf[3] = static_cast<float>(p.range_m * p.range_m);
+    for (int c = 0; c < 4; ++c) pf[4 + c] = static_cast<float>(normals[c]);
+    pf[8] = static_cast<float>(p.inv_2_pmin);
+    pf[9] = static_cast<float>(p.inv_2_pmax);
+    pf[10] = pf[11] = 0.0f;
     prepared_.push_back(p);
-    prepared_box_.push_back(pb);
     origin_x_.push_back(p.origin.x());
     origin_y_.push_back(p.origin.y());
     range_.push_back(p.range_m);
-  }
-  // Float SoA copies, padded to whole 64-bit words with boxes that overlap
-  // nothing.
-  const int np = static_cast<int>(prepared_.size());
-  const size_t padded = static_cast<size_t>(std::max(64 * ((np + 63) / 64), 8));
-  const float inf = std::numeric_limits<float>::infinity();
-  for (std::vector<float>* v : {&box_min_x_, &box_min_y_}) v->assign(padded, inf);
-  for (std::vector<float>* v : {&box_max_x_, &box_max_y_}) v->assign(padded, -inf);
-  // (x, y, z, z², n+, n−, 1/(2(z + p)) ×2, 0, 0) per footprint for the float
-  // pair tests, then one all-NaN entry.
-  pair_f_.assign(kPairFloats * static_cast<size_t>(np + 1),
-                 std::numeric_limits<float>::quiet_NaN());
-  dir4_.assign(8 * static_cast<size_t>(np + 1), std::numeric_limits<float>::quiet_NaN());
-  int max_segments = 0;
-  const Vec2 ref = np > 0 ? prepared_[0].origin : Vec2::Zero();
-  double max_coord = 0.0;
-  for (int a = 0; a < np; ++a) {
-    const Prepared& p = prepared_[a];
-    const PreparedBox& pb = prepared_box_[a];
-    box_min_x_[a] = FloatDown(pb.box_min.x() - ref.x());
-    box_min_y_[a] = FloatDown(pb.box_min.y() - ref.y());
-    box_max_x_[a] = FloatUp(pb.box_max.x() - ref.x());
-    box_max_y_[a] = FloatUp(pb.box_max.y() - ref.y());
-    float* f = &pair_f_[kPairFloats * static_cast<size_t>(a)];
-    max_coord =
-        std::max({max_coord, std::abs(p.origin.x() - ref.x()), std::abs(p.origin.y() - ref.y())});
-    f[0] = static_cast<float>(p.origin.x() - ref.x());
-    f[1] = static_cast<float>(p.origin.y() - ref.y());
-    f[2] = static_cast<float>(p.range_m);
-    f[3] = static_cast<float>(p.range_m * p.range_m);
-    for (int c = 0; c < 4; ++c) f[4 + c] = static_cast<float>(pb.pretest_normals[c]);
-    f[8] = static_cast<float>(p.inv_2_pmin);
-    f[9] = static_cast<float>(p.inv_2_pmax);
-    f[10] = f[11] = 0.0f;
-    // Up to four segment directions (x then y), NaN past the last.
-    max_segments = std::max(max_segments, p.num_segments);
-    for (int s = 0; s < std::min(p.num_segments, 4); ++s) {
-      dir4_[8 * static_cast<size_t>(a) + s] = static_cast<float>(dirs_[p.dir_begin + s].x());
-      dir4_[8 * static_cast<size_t>(a) + 4 + s] = static_cast<float>(dirs_[p.dir_begin + s].y());
-    }
   }
   // Bound on the error of a float coordinate difference (≥ 16× the
   // rounding 2^-24 |x| of each coordinate).
   coord_tol_ = 1e-6 * (1.0 + max_coord);
   eq5_pretest_ = max_segments <= 4;
-  dir_x_.resize(dirs_.size());
-  dir_y_.resize(dirs_.size());
-  for (size_t d = 0; d < dirs_.size(); ++d) {
-    dir_x_[d] = static_cast<float>(dirs_[d].x());
-    dir_y_[d] = static_cast<float>(dirs_[d].y());
-  }
 }
 
 void CirclingFast::FillBoxRow(int a) {

@@ -106,13 +106,6 @@ class CirclingFast {
     double inv_2_pmax;
     int dir_begin;  // into dirs_
   };
-  struct PreparedBox {  // Prepare's intermediate results, per prepared footprint
-    // Bounding box of the annular sector holding every circle centre this
-    // footprint can take part in (first, second or confirming third).
-    Vec2 box_min, box_max;
-    // Inward edge normals (n+, n−) of the beam widened for FilterEq5.
-    Eigen::Vector4d pretest_normals;
-  };
 
   void Prepare(const std::vector<Footprint>& footprints);
   // Appends the circles of the ordered pair (i = prepared a, j = prepared
@@ -144,8 +137,7 @@ class CirclingFast {
   void FilterEq5();
 
   CirclingOptions options_;
-  std::vector<Prepared> prepared_;  // in input order
-  std::vector<PreparedBox> prepared_box_;
+  std::vector<Prepared> prepared_;                   // in input order
   std::vector<double> origin_x_, origin_y_, range_;  // prepared_ as SoA
   std::vector<Vec2> dirs_;                           // segment directions φ1 (unit vectors)
   // Upper-triangular overlap matrix of the prepared footprints' boxes (bit
