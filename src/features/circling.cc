@@ -979,12 +979,8 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const double d2 = delta.squaredNorm();
   const double minb2 = o.min_baseline_m * o.min_baseline_m;
   if (d2 < minb2) return;
-  // A centre at (z_i + R) from o_i and (z_j + R) from o_j needs
-  // |z_i − z_j| ≤ d ≤ z_i + z_j + 2R (compared squared).
-  const double dz = std::abs(zi - zj) - 1e-6;
-  if (dz > 0.0 && dz * dz > d2) return;
-  const double reach = zi + zj + 2.0 * o.p_max_m + 1e-6;
-  if (d2 > reach * reach) return;
+  // (The distance bounds |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max are pure
+  // pruning, done in float by PairStage1; the segment tests below decide.)
   // Eq. (3) is R = (A − 2 z_i t)/(2 (t + B)) with t = Δ·u = d cos φ1,
   // A = z_i² − z_j² + d², B = z_j − z_i. R > 0 needs t + B > 0 (otherwise
   // the numerator is ≥ d² − (z_i − z_j)² ≥ 0 and R < 0), and then
