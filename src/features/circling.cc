@@ -1149,8 +1149,10 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
 }
 
 bool CirclingFast::PairMayHaveCircle(int a, int b) const {
-  // The early tests of ProcessPair, branch-free: the same comparisons in the
-  // same arithmetic, so a pair rejected here would return nothing there.
+  // The early tests of ProcessPair (the same comparisons in the same
+  // arithmetic) and the distance bounds |z_i − z_j| ≤ d ≤ z_i + z_j + 2 p_max
+  // (with 1e-6 m margins; pairs violating them get no R in the window),
+  // branch-free: a pair rejected here would return nothing there.
   const CirclingOptions& o = options_;
   const Prepared& pi = prepared_[a];
   const Prepared& pj = prepared_[b];
