@@ -36,13 +36,25 @@ struct RawEntity {
   double radius = 0.0;
 };
 
+// At most this many chords per arc (a drawing's bulge can describe an arc of
+// astronomical radius, whose chord-error step underflows to 0).
+constexpr int kMaxArcSamples = 4096;
+
 // Arc samples from angle a0 over `sweep` (radians, signed), both ends
-// included, with chord limits given in drawing units.
+// included, with chord limits given in drawing units: the step keeps the
+// sagitta radius·(1 − cos(step/2)) ≤ max_error, i.e. step = 2·acos(1 − e/r),
+// ≈ 2·sqrt(2e/r) when e/r is too small for acos in double precision.
 std::vector<Vec2> SampleArc(const Vec2& center, double radius, double a0, double sweep,
                             double max_step, double max_error) {
   double step = max_step;
-  if (radius > max_error) step = std::min(step, 2.0 * std::acos(1.0 - max_error / radius));
-  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / step)));
+  if (radius > max_error) {
+    const double x = max_error / radius;
+    step = std::min(step, x < 1e-8 ? 2.0 * std::sqrt(2.0 * x) : 2.0 * std::acos(1.0 - x));
+  }
+  const double chords = std::ceil(std::abs(sweep) / step);
+  const int n = chords >= 1.0 && chords <= kMaxArcSamples ? static_cast<int>(chords)
+                : chords > kMaxArcSamples                 ? kMaxArcSamples
+                                                          : 1;
   std::vector<Vec2> pts;
   for (int i = 0; i <= n; ++i) {
     const double a = a0 + sweep * i / n;
