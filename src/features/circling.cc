@@ -461,8 +461,15 @@ CircleCloud CirclingReference(const std::vector<Footprint>& fp, const CirclingOp
   return out;
 }
 
-CirclingFast::CirclingFast(const CirclingOptions& options) : options_(options) {
+CirclingFast::CirclingFast(const CirclingOptions& options, CirclingSimd max_simd)
+    : options_(options) {
   assert(options_.p_min_m > 0.0 && options_.p_max_m > options_.p_min_m);
+#if defined(SALIENT_CIRCLING_AVX)
+  avx_ = max_simd >= CirclingSimd::kAvx && HasAvx();
+  avx512_ = avx_ && max_simd >= CirclingSimd::kAvx512 && HasAvx512();
+#else
+  (void)max_simd;
+#endif
 }
 
 void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
@@ -618,7 +625,7 @@ void CirclingFast::FillBoxRow(int a) {
   const int np = static_cast<int>(prepared_.size());
   uint64_t* adj = adjacency_.data() + static_cast<size_t>(a) * words_;
 #if defined(SALIENT_CIRCLING_AVX)
-  if (HasAvx()) {
+  if (avx_) {
     BoxRowAvx(box_min_x_.data(), box_max_x_.data(), box_min_y_.data(), box_max_y_.data(),
               box_min_x_[a], box_max_x_[a], box_min_y_[a], box_max_y_[a], a + 1, np, words_, adj);
     return;
@@ -670,7 +677,7 @@ void CirclingFast::PairStage1(int a) {
   const int first_pair = num_cand_;
   int num_pairs = num_cand_;
 #if defined(SALIENT_CIRCLING_AVX)
-  if (HasAvx()) {
+  if (avx_) {
     // The row-invariant constants are in stage1_constants_.
     const Stage1Constants& c = stage1_constants_;
     Stage1Row r;
@@ -695,10 +702,10 @@ void CirclingFast::PairStage1(int a) {
     r.num_segments = pa.num_segments;
     const int* overlap = overlap_.data() + overlap_begin_[a];
     const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
-    num_pairs = HasAvx512() ? Stage1Avx512(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                           overlap_begin_[a], pairs, num_pairs)
-                            : Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                        overlap_begin_[a], pairs, num_pairs);
+    num_pairs = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
+                                       overlap_begin_[a], pairs, num_pairs)
+                        : Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
+                                    overlap_begin_[a], pairs, num_pairs);
     for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
     num_cand_ = num_pairs;
     return;
@@ -858,7 +865,7 @@ void CirclingFast::FilterEq5() {
       cand_row_[n + l] = np;
     }
 #if defined(SALIENT_CIRCLING_AVX)
-    if (HasAvx512()) {
+    if (avx512_) {
       Eq5Constants k;
       k.r_err = static_cast<float>(delta_num + o.p_max_m * delta_den);
       k.min_den = static_cast<float>(10.0 * delta_den);
@@ -1088,7 +1095,7 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   tri_k_.resize(total + 16);
   int n = 0;
 #if defined(SALIENT_CIRCLING_AVX)
-  if (HasAvx512()) {
+  if (avx512_) {
     n = SquaredTangencyAvx512(circle_cands_.data(), static_cast<int>(circle_cands_.size()),
                               shared_.data(), origin_x_.data(), origin_y_.data(), range_.data(),
                               o.sigma_m, tri_circle_.data(), tri_k_.data());
@@ -1185,7 +1192,7 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   // Two footprints can only share a circle centre where their boxes
   // overlap. All rows first: third footprints k > j come from rows i and j.
 #if defined(SALIENT_CIRCLING_AVX)
-  const bool avx512 = HasAvx512();
+  const bool avx512 = avx512_;
 #else
   const bool avx512 = false;
 #endif

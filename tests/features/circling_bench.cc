@@ -62,9 +62,15 @@ void BM_CirclingReference(benchmark::State& state) {
 }
 BENCHMARK(BM_CirclingReference)->Unit(benchmark::kMicrosecond)->Iterations(32);
 
+// Arg: the instruction-set cap (0 SSE2, 1 AVX, 2 AVX-512; the output is the
+// same at every level).
 void BM_CirclingFast(benchmark::State& state) {
   const auto& windows = Windows();
-  CirclingFast fast{CirclingOptions{}};
+  CirclingFast fast(CirclingOptions{}, static_cast<CirclingSimd>(state.range(0)));
+  if (static_cast<int>(fast.simd()) != state.range(0)) {
+    state.SkipWithError("this CPU lacks the instruction set");
+    return;
+  }
   size_t w = 0, readings = 0, circles = 0;
   for (auto _ : state) {
     const CircleCloud c = fast.Run(windows[w]);
@@ -76,7 +82,13 @@ void BM_CirclingFast(benchmark::State& state) {
   state.counters["readings"] = benchmark::Counter(readings, benchmark::Counter::kAvgIterations);
   state.counters["circles"] = benchmark::Counter(circles, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_CirclingFast)->Unit(benchmark::kMicrosecond)->Iterations(1600);
+BENCHMARK(BM_CirclingFast)
+    ->ArgName("simd")
+    ->Arg(static_cast<int>(CirclingSimd::kAvx512))
+    ->Arg(static_cast<int>(CirclingSimd::kAvx))
+    ->Arg(static_cast<int>(CirclingSimd::kSse2))
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(1600);
 
 // Arc-Hough line extraction on the same windows, all readings usable.
 void BM_ExtractLines(benchmark::State& state) {

@@ -82,11 +82,15 @@ TEST(CirclingTest, ThirdFootprintMustBeTangentAndSeeTheCentre) {
 }
 
 // Random windows over random corner/cylinder/wall worlds: both
-// implementations must return the same circles, confirmers and order.
-TEST(CirclingTest, FastEqualsReferenceOnRandomWindows) {
+// implementations must return the same circles, confirmers and order, on
+// every instruction-set path the CPU offers (SSE2, AVX, AVX-512).
+class CirclingSimdTest : public ::testing::TestWithParam<CirclingSimd> {};
+
+TEST_P(CirclingSimdTest, FastEqualsReferenceOnRandomWindows) {
   const SonarRing ring = SonarRing::Pioneer3DX();
   CirclingOptions o;
-  CirclingFast fast(o);
+  CirclingFast fast(o, GetParam());
+  if (fast.simd() != GetParam()) GTEST_SKIP() << "this CPU lacks the instruction set";
   Rng rng(2026);
   int total_circles = 0, windows_with_circles = 0;
   constexpr int kWindows = 220;
@@ -139,6 +143,10 @@ TEST(CirclingTest, FastEqualsReferenceOnRandomWindows) {
   EXPECT_GT(windows_with_circles, kWindows / 2);
   EXPECT_GT(total_circles, 5 * kWindows);
 }
+
+INSTANTIATE_TEST_SUITE_P(Levels, CirclingSimdTest,
+                         ::testing::Values(CirclingSimd::kSse2, CirclingSimd::kAvx,
+                                           CirclingSimd::kAvx512));
 
 }  // namespace
 }  // namespace salient

@@ -85,13 +85,23 @@ CircleCloud CirclingReference(const std::vector<Footprint>& footprints,
 
 // Same result as CirclingReference, fast. Keeps scratch buffers between calls
 // (not thread-safe; use one instance per thread).
+// Instruction sets CirclingFast may use, chosen at run time from what the
+// CPU has, up to a cap. Every level returns the same bytes; the tests cap
+// the level to check each path on a machine that has them all.
+enum class CirclingSimd { kSse2, kAvx, kAvx512 };
+
 class CirclingFast {
  public:
-  explicit CirclingFast(const CirclingOptions& options);
+  explicit CirclingFast(const CirclingOptions& options,
+                        CirclingSimd max_simd = CirclingSimd::kAvx512);
 
   CircleCloud Run(const std::vector<Footprint>& footprints);
 
   const CirclingOptions& options() const { return options_; }
+  // The level in use: the cap, or less when the CPU lacks it.
+  CirclingSimd simd() const {
+    return avx512_ ? CirclingSimd::kAvx512 : avx_ ? CirclingSimd::kAvx : CirclingSimd::kSse2;
+  }
 
  private:
   struct Prepared {  // the fields the pair and triple tests read, 96 bytes
@@ -137,6 +147,8 @@ class CirclingFast {
   void FilterEq5();
 
   CirclingOptions options_;
+  bool avx_ = false;                                 // AVX paths (box pass, pair stage 1)
+  bool avx512_ = false;                              // AVX-512 paths
   std::vector<Prepared> prepared_;                   // in input order
   std::vector<double> origin_x_, origin_y_, range_;  // prepared_ as SoA
   std::vector<Vec2> dirs_;                           // segment directions φ1 (unit vectors)
