@@ -85,12 +85,36 @@ bool SegmentsIntersect(const Segment& s, const Segment& t) {
 bool IsSelfIntersecting(const Polygon& polygon) {
   const std::vector<Segment> e = polygon.Edges();
   const size_t n = e.size();
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t j = i + 1; j < n; ++j) {
+  // Sweep along x: a crossing or touching point lies in both edges' closed
+  // bounding boxes, so only edges whose x-ranges overlap need the exact test
+  // (SegmentsIntersect, as in the all-pairs loop). O(n log n) plus the
+  // overlapping pairs, instead of n²/2: a sampled arc of 4096 vertices cost
+  // seconds in the fuzzed DXF importer.
+  auto min_x = [&](size_t k) { return std::min(e[k].a.x(), e[k].b.x()); };
+  auto max_x = [&](size_t k) { return std::max(e[k].a.x(), e[k].b.x()); };
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t p, size_t q) {
+    return min_x(p) < min_x(q) || (min_x(p) == min_x(q) && p < q);
+  });
+  std::vector<size_t> active;
+  for (size_t k : order) {
+    const double lo = min_x(k);
+    active.erase(
+        std::remove_if(active.begin(), active.end(), [&](size_t q) { return max_x(q) < lo; }),
+        active.end());
+    const double y_lo = std::min(e[k].a.y(), e[k].b.y());
+    const double y_hi = std::max(e[k].a.y(), e[k].b.y());
+    for (size_t q : active) {
+      const size_t i = std::min(k, q), j = std::max(k, q);
       const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
       if (adjacent) continue;
+      if (std::max(e[q].a.y(), e[q].b.y()) < y_lo || std::min(e[q].a.y(), e[q].b.y()) > y_hi) {
+        continue;
+      }
       if (SegmentsIntersect(e[i], e[j])) return true;
     }
+    active.push_back(k);
   }
   return false;
 }

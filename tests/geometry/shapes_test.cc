@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "salient/sim/random.h"
+
 namespace salient {
 namespace {
 
@@ -43,6 +45,36 @@ TEST(ShapesTest, SelfIntersectingPolygon) {
   EXPECT_FALSE(IsSelfIntersecting(Square(1.0)));
   const Polygon bowtie{{{0, 0}, {1, 1}, {1, 0}, {0, 1}}};
   EXPECT_TRUE(IsSelfIntersecting(bowtie));
+}
+
+// The x-sweep gives the all-pairs answer: random polygons (many of them
+// self-intersecting, some with touching and collinear edges on a coarse
+// grid) against the brute-force loop over non-adjacent edge pairs.
+TEST(ShapesTest, SelfIntersectionSweepMatchesAllPairs) {
+  Rng rng(7);
+  int intersecting = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Polygon p;
+    const int n = 3 + static_cast<int>(rng.Uniform(0, 12));
+    const bool grid = trial % 2 == 0;
+    for (int v = 0; v < n; ++v) {
+      Vec2 q(rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+      if (grid) q = (q * 2.0).array().round().matrix() * 0.5;
+      p.vertices.push_back(q);
+    }
+    const std::vector<Segment> e = p.Edges();
+    bool brute = false;
+    for (size_t i = 0; i < e.size() && !brute; ++i) {
+      for (size_t j = i + 1; j < e.size() && !brute; ++j) {
+        const bool adjacent = (j == i + 1) || (i == 0 && j == e.size() - 1);
+        brute = !adjacent && SegmentsIntersect(e[i], e[j]);
+      }
+    }
+    ASSERT_EQ(IsSelfIntersecting(p), brute) << "trial " << trial;
+    intersecting += brute;
+  }
+  EXPECT_GT(intersecting, 500);
+  EXPECT_LT(intersecting, 1900);
 }
 
 TEST(ShapesTest, BoxExtend) {
