@@ -315,15 +315,56 @@ double DxfInsUnitsToMetres(int insunits) {
   }
 }
 
+namespace {
+
+// dxflib sizes its arrays from counts in the file (LWPOLYLINE 90: vertices;
+// SPLINE 72/73/74: knots, control and fit points; LEADER 76: vertices) with
+// `new double[4 * n]` and no bound, so a count of 2^30 overflows the size
+// and a count of 10^9 asks for gigabytes. Every such item needs at least a
+// few bytes of the file, so a count above the file's size is refused here,
+// before dxflib reads the file. Throws InputError with the value's line.
+void CheckDxfCounts(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the DXF file");
+  in.seekg(0, std::ios::end);
+  const long long bytes = static_cast<long long>(in.tellg());
+  in.seekg(0, std::ios::beg);
+  auto trim = [](std::string v) {
+    const size_t b = v.find_first_not_of(" \t\r");
+    const size_t e = v.find_last_not_of(" \t\r");
+    return b == std::string::npos ? std::string() : v.substr(b, e - b + 1);
+  };
+  std::string code_line, value_line, entity;
+  int line = 0;
+  while (std::getline(in, code_line) && std::getline(in, value_line)) {
+    line += 2;
+    const std::string code = trim(code_line), value = trim(value_line);
+    if (code == "0") {
+      entity = value;
+      continue;
+    }
+    const bool count = (entity == "LWPOLYLINE" && code == "90") ||
+                       (entity == "SPLINE" && (code == "72" || code == "73" || code == "74")) ||
+                       (entity == "LEADER" && code == "76");
+    if (!count) continue;
+    char* end = nullptr;
+    const long long n = std::strtoll(value.c_str(), &end, 10);
+    if (end == value.c_str() || n > bytes) {
+      throw InputError(path, line, entity + " group " + code,
+                       "expected a count of at most the file size (" + std::to_string(bytes) +
+                           "), got '" + value + "'");
+    }
+  }
+}
+
+}  // namespace
+
 ImportedPlan ImportDxf(const std::string& path, const DxfImportOptions& options) {
   const std::regex walls_re = MakeRegex(options.walls_layer_regex, "walls_layer_regex", path);
   const std::regex furn_re =
       MakeRegex(options.furniture_layer_regex, "furniture_layer_regex", path);
   const std::regex keep_re = MakeRegex(options.keep_out_layer_regex, "keep_out_layer_regex", path);
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError(path, 0, "", "cannot open the DXF file");
-  }
+  CheckDxfCounts(path);
   Collector collector(options);
   DL_Dxf dxf;
   if (!dxf.in(path, &collector)) throw InputError(path, 0, "", "dxflib could not read the file");

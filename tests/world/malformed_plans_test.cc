@@ -461,6 +461,11 @@ std::vector<DxfCase> DxfCases() {
        DxfDocument({DxfLine("0", "0", "1e300", "0"), DxfLine("6", "0", "6", "4"),
                     DxfLine("6", "4", "0", "4"), DxfLine("0", "4", "0", "0")}),
        {"bad.dxf"}},
+      // dxflib would allocate 4·2^30 doubles (the size overflows int).
+      {"HugeLwPolylineCount",
+       DxfDocument({{"0", "LWPOLYLINE", "8", "Walls", "90", "1073741824", "70", "0", "10", "0",
+                     "20", "0", "10", "6", "20", "0"}}),
+       {"bad.dxf:10:", "LWPOLYLINE group 90", "count"}},
   };
 }
 
