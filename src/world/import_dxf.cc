@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <regex>
@@ -317,44 +317,78 @@ double DxfInsUnitsToMetres(int insunits) {
 
 namespace {
 
-// dxflib sizes its arrays from counts in the file (LWPOLYLINE 90: vertices;
-// SPLINE 72/73/74: knots, control and fit points; LEADER 76: vertices) with
-// `new double[4 * n]` and no bound, so a count of 2^30 overflows the size
-// and a count of 10^9 asks for gigabytes. Every such item needs at least a
-// few bytes of the file, so a count above the file's size is refused here,
-// before dxflib reads the file. Throws InputError with the value's line.
-void CheckDxfCounts(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the DXF file");
-  in.seekg(0, std::ios::end);
-  const long long bytes = static_cast<long long>(in.tellg());
-  in.seekg(0, std::ios::beg);
-  auto trim = [](std::string v) {
-    const size_t b = v.find_first_not_of(" \t\r");
-    const size_t e = v.find_last_not_of(" \t\r");
-    return b == std::string::npos ? std::string() : v.substr(b, e - b + 1);
+// dxflib trusts a few values it reads and crashes on hostile ones:
+//  * it sizes arrays from counts (LWPOLYLINE 90: vertices; SPLINE 72/73/74:
+//    knots, control and fit points; LEADER 76: vertices) with
+//    `new double[4 * n]` in int arithmetic and no bound, so n = 2^29 overflows
+//    the size and n = 10^9 asks for gigabytes;
+//  * a 999 comment "dxflib" with nothing after it makes it call substr(7) on
+//    a 6-character string, which throws out of the reader with the file open.
+// Every counted item needs at least a few bytes of the file, so a count
+// above the file's size is refused, as is that comment, before dxflib reads
+// the file. To see the groups exactly as dxflib does, this replays its
+// reader (DL_Dxf::in, readDxfGroups, getStrippedLine and processDXFGroup in
+// dl_dxf.cpp, dxflib 3.26): lines come from fgets in chunks of
+// DL_DXF_MAXLINE bytes, a chunk that is empty or starts with NUL leaves the
+// previous code or value in place, a code is strtol's value cast to int
+// (so "090" and 2^32 + 90 are 90), codes 0 and 9 switch the current object,
+// and handlers see only codes below DL_DXF_MAXGROUPCODE.
+// Throws InputError naming the value's line.
+void CheckDxfHazards(const std::string& path) {
+  std::unique_ptr<FILE, int (*)(FILE*)> fp(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!fp) throw InputError(path, 0, "", "cannot open the DXF file");
+  std::fseek(fp.get(), 0, SEEK_END);
+  const long bytes = std::ftell(fp.get());
+  std::rewind(fp.get());
+
+  int newlines = 0;  // newlines consumed so far; the next chunk starts on line newlines + 1
+  char chunk[DL_DXF_MAXLINE];
+  // getStrippedLine: returns false at end of file; `s` keeps its value when
+  // fgets gives nothing or a chunk that starts with NUL.
+  auto next = [&](std::string& s, bool strip_space, int& first_line) {
+    if (std::feof(fp.get())) return false;
+    first_line = newlines + 1;
+    const char* line = std::fgets(chunk, sizeof chunk, fp.get());
+    if (line == nullptr || line[0] == '\0') return true;
+    std::string text(line);
+    if (!text.empty() && text.back() == '\n') ++newlines;
+    auto strippable = [&](char c) {
+      return c == '\n' || c == '\r' || (strip_space && (c == ' ' || c == '\t'));
+    };
+    while (!text.empty() && strippable(text.back())) text.pop_back();
+    if (strip_space) text.erase(0, text.find_first_not_of(" \t"));
+    s = text;
+    return true;
   };
-  std::string code_line, value_line, entity;
-  int line = 0;
-  while (std::getline(in, code_line) && std::getline(in, value_line)) {
-    line += 2;
-    const std::string code = trim(code_line), value = trim(value_line);
-    if (code == "0") {
-      entity = value;
+  auto refuse = [&](int line, const std::string& key, const std::string& what) {
+    throw InputError(path, line, key, what);
+  };
+
+  std::string code_text, value, object;
+  int code_line = 0, value_line = 0;
+  do {
+    if (!next(code_text, true, code_line) || !next(value, false, value_line)) continue;
+    const int code = static_cast<int>(std::strtol(code_text.c_str(), nullptr, 10));
+    if (code == 999 && value.rfind("dxflib", 0) == 0 && value.size() < 7) {
+      refuse(value_line, "group 999",
+             "expected 'dxflib <version>' in a dxflib comment, got '" + value + "'");
+    }
+    if (code == 0 || code == 9) {
+      object = value;
       continue;
     }
-    const bool count = (entity == "LWPOLYLINE" && code == "90") ||
-                       (entity == "SPLINE" && (code == "72" || code == "73" || code == "74")) ||
-                       (entity == "LEADER" && code == "76");
+    if (code < 0 || code >= DL_DXF_MAXGROUPCODE) continue;
+    const bool count = (object == "LWPOLYLINE" && code == 90) ||
+                       (object == "SPLINE" && (code == 72 || code == 73 || code == 74)) ||
+                       (object == "LEADER" && code == 76);
     if (!count) continue;
-    char* end = nullptr;
-    const long long n = std::strtoll(value.c_str(), &end, 10);
-    if (end == value.c_str() || n > bytes) {
-      throw InputError(path, line, entity + " group " + code,
-                       "expected a count of at most the file size (" + std::to_string(bytes) +
-                           "), got '" + value + "'");
+    const int n = static_cast<int>(std::strtol(value.c_str(), nullptr, 10));  // DL_Dxf::toInt
+    if (n > bytes) {
+      refuse(value_line, object + " group " + std::to_string(code),
+             "expected a count of at most the file size (" + std::to_string(bytes) + "), got '" +
+                 value + "'");
     }
-  }
+  } while (!std::feof(fp.get()));
 }
 
 }  // namespace
@@ -364,7 +398,7 @@ ImportedPlan ImportDxf(const std::string& path, const DxfImportOptions& options)
   const std::regex furn_re =
       MakeRegex(options.furniture_layer_regex, "furniture_layer_regex", path);
   const std::regex keep_re = MakeRegex(options.keep_out_layer_regex, "keep_out_layer_regex", path);
-  CheckDxfCounts(path);
+  CheckDxfHazards(path);
   Collector collector(options);
   DL_Dxf dxf;
   if (!dxf.in(path, &collector)) throw InputError(path, 0, "", "dxflib could not read the file");
