@@ -86,6 +86,7 @@ if(SALIENT_BUILD_TESTS)
       add_executable(test_${m} ${tsrcs})
       target_compile_options(test_${m} PRIVATE ${SALIENT_WARNINGS})
       target_link_libraries(test_${m} PRIVATE salient_all GTest::gtest GTest::gtest_main GTest::gmock)
+      target_include_directories(test_${m} PRIVATE "${CMAKE_SOURCE_DIR}")  # tests/testing/*.h
       target_compile_definitions(test_${m} PRIVATE
         SALIENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SALIENT_SHARED_DIR="${SALIENT_SHARED_DIR}"
         SALIENT_CLI="$<TARGET_FILE:salient_cli>")

@@ -32,17 +32,15 @@
 #include "salient/report/placement_io.h"
 #include "salient/slam/landmark_map.h"
 #include "salient/slam/rb_log.h"
+#include "tests/testing/input_errors.h"
 
 namespace salient {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Join(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const std::string& l : lines) s += l + "\n";
-  return s;
-}
+using testing_support::ExpectFragments;
+using testing_support::Join;
+using testing_support::MessageOf;
 
 // Returns the base text with 1-based line `line` replaced ("" deletes it).
 std::string Replace(std::vector<std::string> lines, int line, const std::string& text) {
@@ -52,26 +50,6 @@ std::string Replace(std::vector<std::string> lines, int line, const std::string&
     lines[line - 1] = text;
   }
   return Join(lines);
-}
-
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw a non-InputError exception: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "accepted malformed input";
-  return "";
-}
-
-void ExpectFragments(const std::string& message, const std::vector<std::string>& fragments) {
-  for (const std::string& f : fragments) {
-    EXPECT_NE(message.find(f), std::string::npos)
-        << "message \"" << message << "\" lacks \"" << f << "\"";
-  }
 }
 
 struct TextCase {
@@ -393,28 +371,11 @@ TEST(MalformedSweepBase, BaseIsValid) {
 // ---------------------------------------------------------------------------
 // Scratch directories and the CLI.
 
-class ScratchDir {
+// A fresh directory per case under the test temp dir.
+class ScratchDir : public testing_support::ScratchDir {
  public:
-  explicit ScratchDir(const std::string& name) {
-    dir_ = fs::path(testing::TempDir()) /
-           ("salient_io_malformed_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string Write(const std::string& name, const std::string& contents) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << contents;
-    return p.string();
-  }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  const fs::path& dir() const { return dir_; }
-
- private:
-  fs::path dir_;
+  explicit ScratchDir(const std::string& name)
+      : testing_support::ScratchDir("salient_io_malformed", name) {}
 };
 
 // Returns the names of the entries under `dir` (recursively) that contain

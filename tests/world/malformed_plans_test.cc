@@ -21,11 +21,15 @@
 #include "salient/world/import_ros.h"
 #include "salient/world/plan_io.h"
 #include "salient/world/plan_loader.h"
+#include "tests/testing/input_errors.h"
 
 namespace salient {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::ExpectFragments;
+using testing_support::Join;
+using testing_support::MessageOf;
 
 // A valid two-room plan; the cases below replace, drop or append lines. The
 // line numbers in the comments are the ones the expected messages name.
@@ -50,12 +54,6 @@ const std::vector<std::string> kBasePlan = {
     "    - [7.0, 1.0]",                                                // 18
 };
 
-std::string Join(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const std::string& l : lines) s += l + "\n";
-  return s;
-}
-
 // The base plan with 1-based line `line` replaced by `text` (several lines
 // when `text` holds newlines; "" deletes the line).
 std::string WithLine(int line, const std::string& text) {
@@ -69,28 +67,6 @@ std::string WithLine(int line, const std::string& text) {
 }
 
 std::string Appended(const std::string& text) { return Join(kBasePlan) + text + "\n"; }
-
-// Returns the message of the InputError `f` throws, or "" (and fails the
-// test) when it throws nothing or something else.
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw a non-InputError exception: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "accepted malformed input";
-  return "";
-}
-
-void ExpectFragments(const std::string& message, const std::vector<std::string>& fragments) {
-  for (const std::string& f : fragments) {
-    EXPECT_NE(message.find(f), std::string::npos)
-        << "message \"" << message << "\" lacks \"" << f << "\"";
-  }
-}
 
 // ---------------------------------------------------------------------------
 // Native plan YAML.
@@ -285,27 +261,11 @@ TEST(MalformedAriaMapBase, BaseIsValid) {
 // ---------------------------------------------------------------------------
 // File-based readers: each case writes its files into a fresh directory.
 
-class ScratchDir {
+// A fresh directory per case under the test temp dir.
+class ScratchDir : public testing_support::ScratchDir {
  public:
-  explicit ScratchDir(const std::string& name) {
-    dir_ = fs::path(testing::TempDir()) /
-           ("salient_malformed_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string Write(const std::string& name, const std::string& contents) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << contents;
-    return p.string();
-  }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  fs::path dir_;
+  explicit ScratchDir(const std::string& name)
+      : testing_support::ScratchDir("salient_malformed", name) {}
 };
 
 // A 40×30 binary PGM: free inside, a 2-pixel occupied border.
@@ -466,6 +426,24 @@ std::vector<DxfCase> DxfCases() {
        DxfDocument({{"0", "LWPOLYLINE", "8", "Walls", "90", "1073741824", "70", "0", "10", "0",
                      "20", "0", "10", "6", "20", "0"}}),
        {"bad.dxf:10:", "LWPOLYLINE group 90", "count"}},
+      // strtol gives -3758096384, which dxflib's int keeps as 2^29: 4·n
+      // overflows again. The group code "090" is 90 to dxflib.
+      {"NegativeCountWrappingToHuge",
+       DxfDocument({{"0", "LWPOLYLINE", "8", "Walls", "090", "-3758096384", "70", "0", "10", "0",
+                     "20", "0", "10", "6", "20", "0"}}),
+       {"bad.dxf:10:", "LWPOLYLINE group 90", "count"}},
+      // Group 9 switches dxflib's current object just as group 0 does.
+      {"SplineCountAfterGroupNine",
+       DxfDocument({{"9", "SPLINE", "73", "2000000000", "10", "0", "20", "0"}}),
+       {"bad.dxf:", "SPLINE group 73", "count"}},
+      // dxflib reads lines in chunks of 1023 characters: the comment's tail
+      // "90" is a group code to dxflib and the next line its count.
+      {"CountBehindLongLine",
+       DxfDocument({{"0", "LWPOLYLINE", "8", "Walls", "999", std::string(1023, 'x') + "90",
+                     "1073741824", "70", "0", "10", "0", "20", "0", "10", "6", "20", "0"}}),
+       {"bad.dxf:11:", "LWPOLYLINE group 90", "count"}},
+      // dxflib would call substr(7) on "dxflib" and throw out of its reader.
+      {"DxflibCommentWithoutVersion", "999\ndxflib\n" + box, {"bad.dxf:2:", "group 999", "dxflib"}},
   };
 }
 
