@@ -4,27 +4,15 @@
 #include <cmath>
 
 #include "salient/geometry/angles.h"
+#include "salient/geometry/wheel_arc.h"
 
 namespace salient {
 Pose2 WheelIncrement(double d_left_m, double d_right_m, double wheel_base_m,
                      Mat32* J_delta_wheels) {
-  assert(wheel_base_m > 0.0);
-  const double d = 0.5 * (d_left_m + d_right_m);
-  const double dtheta = (d_right_m - d_left_m) / wheel_base_m;
-  const double h = 0.5 * dtheta;
-  double s = 1.0, ds_dh = 0.0;
-  Sinc(h, &s, &ds_dh);
-  const double chord = d * s;
-  const double c = std::cos(h), sn = std::sin(h);
-  if (J_delta_wheels) {
-    const double dh_dl = -0.5 / wheel_base_m, dh_dr = 0.5 / wheel_base_m;
-    const double dchord_dl = 0.5 * s + d * ds_dh * dh_dl;
-    const double dchord_dr = 0.5 * s + d * ds_dh * dh_dr;
-    *J_delta_wheels << dchord_dl * c - chord * sn * dh_dl, dchord_dr * c - chord * sn * dh_dr,  //
-        dchord_dl * sn + chord * c * dh_dl, dchord_dr * sn + chord * c * dh_dr,                 //
-        -1.0 / wheel_base_m, 1.0 / wheel_base_m;
-  }
-  return {chord * c, chord * sn, WrapAngle(dtheta)};
+  const WheelArc arc = ComputeWheelArc(d_left_m, d_right_m, wheel_base_m);
+  const double c = std::cos(arc.half_turn_rad), sn = std::sin(arc.half_turn_rad);
+  if (J_delta_wheels) *J_delta_wheels = WheelArcJacobian(arc, c, sn);
+  return {arc.chord_m * c, arc.chord_m * sn, WrapAngle(arc.turn_rad)};
 }
 
 Mat3 WheelTravelNoise(double d_left_m, double d_right_m, const OdometryNoiseOptions& o) {

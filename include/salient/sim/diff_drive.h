@@ -8,10 +8,9 @@
 #include <Eigen/Core>
 
 #include "salient/geometry/pose2.h"
+#include "salient/geometry/wheel_arc.h"
 
 namespace salient {
-
-using Mat32 = Eigen::Matrix<double, 3, 2>;
 
 // Returns the pose after the left and right wheels have rolled `d_left_m` and
 // `d_right_m` (ground travel, r·ω·ΔT in eq. 7; negative = backwards) on a

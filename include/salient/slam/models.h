@@ -25,10 +25,10 @@
 #include <Eigen/Core>
 
 #include "salient/geometry/pose2.h"
+#include "salient/geometry/wheel_arc.h"
 
 namespace salient {
 
-using Mat32 = Eigen::Matrix<double, 3, 2>;
 using Mat24 = Eigen::Matrix<double, 2, 4>;
 using Mat43 = Eigen::Matrix<double, 4, 3>;
 using Mat4 = Eigen::Matrix4d;
@@ -40,8 +40,8 @@ using Vec4 = Eigen::Vector4d;
 // rolled d_left_m, d_right_m on a robot with wheel base b (eq. 7 integrated
 // exactly along the arc, the chord form: d = (d_l + d_r)/2, Δθ = (d_r − d_l)/b,
 // (dx, dy) = d·sinc(Δθ/2)·(cos Δθ/2, sin Δθ/2); Taylor series for
-// |Δθ/2| < 1e-4). Identical to sim/diff_drive.h's IntegrateDiffDrive from
-// the identity pose (slam may not depend on sim). J_delta_wheels = ∂(dx, dy,
+// |Δθ/2| < 1e-4). The same arc (geometry/wheel_arc.h) as sim/diff_drive.h's
+// IntegrateDiffDrive from the identity pose. J_delta_wheels = ∂(dx, dy,
 // dθ)/∂(d_l, d_r).
 Pose2 WheelIncrement(double d_left_m, double d_right_m, double wheel_base_m,
                      Mat32* J_delta_wheels = nullptr);
