@@ -7,18 +7,12 @@
 
 #include "salient/io/error.h"
 #include "salient/world/scene.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
 
-// A closed rectangular room [0, w] × [0, h] with a short route in it.
-FloorPlan Room(double w, double h) {
-  FloorPlan plan;
-  plan.name = "room";
-  plan.walls.push_back({"outline", {{0, 0}, {w, 0}, {w, h}, {0, h}, {0, 0}}});
-  plan.route.waypoints = {{0.6, 0.6}, {0.8, 0.6}};
-  return plan;
-}
+FloorPlan Room(double w, double h) { return testing_support::RectangularRoom(w, h); }
 
 ObservabilityOptions FastOptions(double res) {
   ObservabilityOptions o;

@@ -10,17 +10,12 @@
 #include "salient/sim/random.h"
 #include "salient/world/plan_validation.h"
 #include "salient/world/scene.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
 
-FloorPlan Room(double w, double h) {
-  FloorPlan plan;
-  plan.name = "room";
-  plan.walls.push_back({"outline", {{0, 0}, {w, 0}, {w, h}, {0, h}, {0, 0}}});
-  plan.route.waypoints = {{0.6, 0.6}, {1.0, 0.6}};
-  return plan;
-}
+FloorPlan Room(double w, double h) { return testing_support::RectangularRoom(w, h, 1.0); }
 
 PointLandmark Point(const Vec2& p, double sigma = 0.02) {
   PointLandmark l;

@@ -3,17 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "salient/world/scene.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
 
-FloorPlan Room(double w, double h) {
-  FloorPlan plan;
-  plan.name = "room";
-  plan.walls.push_back({"outline", {{0, 0}, {w, 0}, {w, h}, {0, h}, {0, 0}}});
-  plan.route.waypoints = {{0.6, 0.6}, {0.8, 0.6}};
-  return plan;
-}
+FloorPlan Room(double w, double h) { return testing_support::RectangularRoom(w, h); }
 
 PointLandmark Point(double x, double y, double sigma = 0.02) {
   PointLandmark l;
