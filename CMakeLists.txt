@@ -104,6 +104,7 @@ if(SALIENT_BUILD_BENCHMARKS)
       add_executable(bench_${m} ${bsrcs})
       target_compile_options(bench_${m} PRIVATE ${SALIENT_WARNINGS})
       target_link_libraries(bench_${m} PRIVATE salient_all benchmark::benchmark benchmark::benchmark_main)
+      target_include_directories(bench_${m} PRIVATE "${CMAKE_SOURCE_DIR}")  # tests/testing/*.h
       target_compile_definitions(bench_${m} PRIVATE
         SALIENT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SALIENT_SHARED_DIR="${SALIENT_SHARED_DIR}")
     endif()

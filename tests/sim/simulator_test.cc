@@ -11,13 +11,12 @@
 #include "salient/world/plan_io.h"
 #include "salient/world/plan_validation.h"
 #include "salient/world/scene.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
 
-Polygon Box(double x0, double y0, double x1, double y1) {
-  return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
-}
+using testing_support::Box;
 
 // Two rooms (8 m × 6 m, a dividing wall with a 2.5 m door), a table, a
 // bookshelf and a cylinder; the route keeps ≥ 0.45 m clearance on its legs.

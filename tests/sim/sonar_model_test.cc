@@ -11,6 +11,7 @@
 #include "salient/geometry/angles.h"
 #include "salient/io/error.h"
 #include "salient/io/exploration_log.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
@@ -33,9 +34,7 @@ FloorPlan WallAtX(double x) {
   return plan;
 }
 
-Polygon Box(double x0, double y0, double x1, double y1) {
-  return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
-}
+using testing_support::Box;
 
 TEST(SonarModelTest, WallAtNormalIncidenceReturnsPerpendicularRange) {
   const Scene scene(WallAtX(3.0));

@@ -9,17 +9,14 @@
 #include <vector>
 
 #include "salient/io/error.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
 
 using ::testing::HasSubstr;
 
-Polygon Box(double x0, double y0, double x1, double y1) {
-  Polygon p;
-  p.vertices = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-  return p;
-}
+using testing_support::Box;
 
 // An 8 m × 3 m hall split by the wall x = 4 with a door of `door_m` centred at
 // y = 1.5; the route crosses the door from (2, 1.5) to (6, 1.5).

@@ -13,13 +13,12 @@
 #include <vector>
 
 #include "salient/geometry/angles.h"
+#include "tests/testing/plans.h"
 
 namespace salient {
 namespace {
 
-Polygon Box(double x0, double y0, double x1, double y1) {
-  return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
-}
+using testing_support::Box;
 
 // A 6 m × 5 m room (closed wall polyline) with a 1 m box obstacle inside.
 FloorPlan RoomWithBox(bool clockwise_box = false) {
