@@ -118,13 +118,16 @@ class Collector : public DL_CreationAdapter {
   void addArc(const DL_ArcData& d) override {
     Flush();
     if (in_block_) return;
-    double sweep = DegToRad(d.angle2 - d.angle1);
-    while (sweep <= 0.0) sweep += 2.0 * kPi;
-    while (sweep > 2.0 * kPi) sweep -= 2.0 * kPi;
+    // Counter-clockwise from angle1 to angle2, in (0, 2π]. Each angle is
+    // reduced first (fmod is exact), so angles of any finite size neither
+    // overflow the difference nor need a loop of 2π steps.
+    double sweep = DegToRad(std::fmod(d.angle2, 360.0) - std::fmod(d.angle1, 360.0));
+    sweep = std::fmod(sweep, 2.0 * kPi);
+    if (sweep <= 0.0) sweep += 2.0 * kPi;
     RawEntity e;
     e.kind = RawEntity::kPolyline;
     e.layer = attributes.getLayer();
-    e.points = SampleArc(Vec2(d.cx, d.cy), d.radius, DegToRad(d.angle1), sweep,
+    e.points = SampleArc(Vec2(d.cx, d.cy), d.radius, DegToRad(std::fmod(d.angle1, 360.0)), sweep,
                          options_.arc_max_step_rad, MaxErrorUnits(d.radius));
     if (Mirrored()) Mirror(&e);
     entities_.push_back(std::move(e));

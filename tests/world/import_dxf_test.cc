@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <string>
 
@@ -133,6 +134,37 @@ TEST(ImportDxf, UnitsOverrideAndInches) {
   ASSERT_EQ(plan.cylinders.size(), 1u);
   EXPECT_NEAR(plan.cylinders[0].circle.radius_m, 4 * in, 1e-12);
   EXPECT_NEAR((plan.cylinders[0].circle.center - Vec2(50 * in, 50 * in)).norm(), 0.0, 1e-12);
+}
+
+// ARC angles are degrees of any finite size: start −360·2^60° (exactly
+// representable, ≡ 0°) to 90° is a quarter circle. A loop adding 2π would
+// run 2^60 times (the DXF fuzzer's timeout).
+TEST(ImportDxf, ArcAnglesOfAnySizeAreReducedNotLooped) {
+  std::string dxf = "0\nSECTION\n2\nENTITIES\n";
+  auto line = [&](double x1, double y1, double x2, double y2) {
+    dxf += "0\nLINE\n8\nwalls\n10\n" + std::to_string(x1) + "\n20\n" + std::to_string(y1) +
+           "\n11\n" + std::to_string(x2) + "\n21\n" + std::to_string(y2) + "\n";
+  };
+  line(0, 0, 6, 0);
+  line(6, 0, 6, 4);
+  line(6, 4, 0, 4);
+  line(0, 4, 0, 0);
+  dxf += "0\nARC\n8\nwalls\n10\n2\n20\n2\n40\n1\n50\n-415051741658464911360\n51\n90\n";
+  dxf += "0\nENDSEC\n0\nEOF\n";
+  const std::string path = ::testing::TempDir() + "/salient_dxf_huge_arc_angles.dxf";
+  { std::ofstream(path, std::ios::binary) << dxf; }
+  DxfImportOptions o;
+  o.units_scale_m = 1.0;
+  const FloorPlan plan = ImportDxf(path, o).plan;
+  const Wall* arc = FindWall(plan, [](const Wall& w) { return w.points.size() > 2; });
+  ASSERT_NE(arc, nullptr);
+  EXPECT_NEAR((arc->points.front() - Vec2(3, 2)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((arc->points.back() - Vec2(2, 3)).norm(), 0.0, 1e-9);
+  for (const Vec2& q : arc->points) {
+    EXPECT_NEAR((q - Vec2(2, 2)).norm(), 1.0, 1e-9);
+    EXPECT_GE(q.x(), 2.0 - 1e-9);
+    EXPECT_GE(q.y(), 2.0 - 1e-9);
+  }
 }
 
 TEST(ImportDxf, LoadAnyFormatRoutesAroundFurnitureAndKeepOut) {
