@@ -352,6 +352,10 @@ void CheckDxfHazards(const std::string& path) {
     if (std::feof(fp.get())) return false;
     first_line = newlines + 1;
     const char* line = std::fgets(chunk, sizeof chunk, fp.get());
+    // A read error (a directory, say) never sets EOF: dxflib would loop.
+    if (line == nullptr && std::ferror(fp.get())) {
+      throw InputError(path, first_line, "", "cannot read the DXF file");
+    }
     if (line == nullptr || line[0] == '\0') return true;
     std::string text(line);
     if (!text.empty() && text.back() == '\n') ++newlines;

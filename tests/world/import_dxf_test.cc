@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -165,6 +166,15 @@ TEST(ImportDxf, ArcAnglesOfAnySizeAreReducedNotLooped) {
     EXPECT_GE(q.x(), 2.0 - 1e-9);
     EXPECT_GE(q.y(), 2.0 - 1e-9);
   }
+}
+
+TEST(ImportDxf, UnreadablePathIsAnInputErrorNotALoop) {
+  // fopen succeeds on a directory, fgets then fails without ever reaching
+  // EOF; dxflib's read loop would spin.
+  const std::string dir = ::testing::TempDir() + "/salient_dxf_dir.dxf";
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW(ImportDxf(dir), InputError);
+  EXPECT_THROW(ImportDxf(dir + "/missing.dxf"), InputError);
 }
 
 TEST(ImportDxf, LoadAnyFormatRoutesAroundFurnitureAndKeepOut) {
