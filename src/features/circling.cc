@@ -39,6 +39,8 @@ constexpr double kBeamPretestRad = 1e-3;
 // rounding (≤ 2^-24 |x|): the float boxes contain the double ones.
 // Floats per footprint in CirclingFast's pair_f_.
 constexpr int kPairFloats = 12;
+// Doubles per footprint in CirclingFast's pair_d_.
+constexpr int kPairDoubles = 16;
 
 float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::abs(x))); }
 float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
@@ -269,6 +271,11 @@ __attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, c
   return num_pairs;
 }
 
+// The constants of ExactPairsAvx (ProcessPair's).
+struct ExactConstants {
+  double minb2, p_min, p_max;
+};
+
 // The float constants of FilterEq5.
 struct Eq5Constants {
   float r_err, min_den, tol_rel, tol_abs, tol_d2, two_pmin, two_pmax, tol_m;
@@ -380,6 +387,85 @@ __attribute__((target("avx512f,popcnt"))) int FilterEq5Avx512(const Eq5Constants
     }
   }
   return kept;
+}
+
+// ProcessPair's exact tests (eq. (3), (g), eq. (5)) for the candidate pairs
+// q < n, the four segments of a pair in the four lanes: the same double
+// operations lane by lane as ProcessPair (no contraction, IEEE division),
+// so the same circles with the same bits pass. Footprints are pair_d_
+// records (NaN directions for missing segments pass nothing). Stores every
+// lane's radius and centre at 4q + s of radius, cx, cy, appends the passing
+// 4q + s to ids (ascending) and returns their count. ids needs room for
+// 4n + 4.
+__attribute__((target("avx"))) int ExactPairsAvx(const double* rec, const int* cand_row,
+                                                 const int* cand_pos, const int* overlap, int n,
+                                                 const ExactConstants& k, double* radius,
+                                                 double* cx, double* cy, int* ids) {
+  const __m256d minb2 = _mm256_set1_pd(k.minb2);
+  const __m256d p_min = _mm256_set1_pd(k.p_min), p_max = _mm256_set1_pd(k.p_max);
+  const __m256d two_pmin = _mm256_set1_pd(2.0 * k.p_min), two_pmax = _mm256_set1_pd(2.0 * k.p_max);
+  const __m256d two = _mm256_set1_pd(2.0), eps = _mm256_set1_pd(1e-9);
+  const __m256d min_den = _mm256_set1_pd(2e-12), zero = _mm256_setzero_pd();
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  int num_ids = 0;
+  for (int q = 0; q < n; ++q) {
+    const double* ri = rec + kPairDoubles * cand_row[q];
+    const double* rj = rec + kPairDoubles * overlap[cand_pos[q]];
+    const __m256d xi = _mm256_broadcast_sd(ri), yi = _mm256_broadcast_sd(ri + 1);
+    const __m256d zi = _mm256_broadcast_sd(ri + 2);
+    const __m256d zj = _mm256_broadcast_sd(rj + 2);
+    const __m256d xj = _mm256_broadcast_sd(rj), yj = _mm256_broadcast_sd(rj + 1);
+    const __m256d dx = _mm256_sub_pd(xj, xi), dy = _mm256_sub_pd(yj, yi);
+    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    // A = z_i² − z_j² + d², B = z_j − z_i; t_hi, t_lo as in ProcessPair
+    // (max(−B, x) keeps −B on ties, as std::max does).
+    const __m256d zz = _mm256_sub_pd(_mm256_mul_pd(zi, zi), _mm256_mul_pd(zj, zj));
+    const __m256d A = _mm256_add_pd(zz, d2);
+    const __m256d B = _mm256_sub_pd(zj, zi);
+    const __m256d t_hi = _mm256_add_pd(
+        _mm256_mul_pd(_mm256_sub_pd(A, _mm256_mul_pd(two_pmin, B)), _mm256_broadcast_sd(ri + 3)),
+        eps);
+    const __m256d t_lo =
+        _mm256_sub_pd(_mm256_max_pd(_mm256_mul_pd(_mm256_sub_pd(A, _mm256_mul_pd(two_pmax, B)),
+                                                  _mm256_broadcast_sd(ri + 4)),
+                                    _mm256_xor_pd(B, sign)),
+                      eps);
+    const __m256d ux = _mm256_loadu_pd(ri + 8), uy = _mm256_loadu_pd(ri + 12);
+    const __m256d t = _mm256_add_pd(_mm256_mul_pd(dx, ux), _mm256_mul_pd(dy, uy));
+    const __m256d den = _mm256_mul_pd(two, _mm256_sub_pd(_mm256_add_pd(t, zj), zi));
+    const __m256d num =
+        _mm256_add_pd(_mm256_sub_pd(zz, _mm256_mul_pd(_mm256_mul_pd(two, zi), t)), d2);
+    const __m256d r = _mm256_div_pd(num, den);
+    const __m256d c_x = _mm256_add_pd(xi, _mm256_mul_pd(_mm256_add_pd(zi, r), ux));
+    const __m256d c_y = _mm256_add_pd(yi, _mm256_mul_pd(_mm256_add_pd(zi, r), uy));
+    const __m256d wx = _mm256_sub_pd(c_x, xj), wy = _mm256_sub_pd(c_y, yj);
+    const __m256d wa = _mm256_add_pd(_mm256_mul_pd(wx, _mm256_broadcast_sd(rj + 5)),
+                                     _mm256_mul_pd(wy, _mm256_broadcast_sd(rj + 6)));
+    const __m256d w2 = _mm256_add_pd(_mm256_mul_pd(wx, wx), _mm256_mul_pd(wy, wy));
+    // Rejections of ProcessPair, in any order (each lane is all of them):
+    // d² < minb², t outside (t_lo, t_hi), |den| < 2e-12, R outside (p_min,
+    // p_max), wa < 0, wa² < |w|² cos²(β/2 + tol).
+    __m256d ok = _mm256_and_pd(
+        _mm256_cmp_pd(d2, minb2, _CMP_NLT_UQ),
+        _mm256_and_pd(_mm256_cmp_pd(t, t_lo, _CMP_GT_OQ), _mm256_cmp_pd(t, t_hi, _CMP_LT_OQ)));
+    ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_and_pd(den, abs_mask), min_den, _CMP_NLT_UQ));
+    ok = _mm256_and_pd(ok, _mm256_and_pd(_mm256_cmp_pd(r, p_min, _CMP_GT_OQ),
+                                         _mm256_cmp_pd(r, p_max, _CMP_LT_OQ)));
+    ok = _mm256_and_pd(ok, _mm256_cmp_pd(wa, zero, _CMP_NLT_UQ));
+    ok = _mm256_and_pd(
+        ok, _mm256_cmp_pd(_mm256_mul_pd(wa, wa), _mm256_mul_pd(w2, _mm256_broadcast_sd(rj + 7)),
+                          _CMP_NLT_UQ));
+    _mm256_storeu_pd(radius + 4 * q, r);
+    _mm256_storeu_pd(cx + 4 * q, c_x);
+    _mm256_storeu_pd(cy + 4 * q, c_y);
+    const int m = _mm256_movemask_pd(ok);
+    for (int l = 0; l < 4; ++l) {
+      ids[num_ids] = 4 * q + l;
+      num_ids += (m >> l) & 1;
+    }
+  }
+  return num_ids;
 }
 
 bool HasAvx512() {
@@ -503,6 +589,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   // pair tests.
   pair_f_.assign(kPairFloats * static_cast<size_t>(n + 1), nan);
   dir4_.assign(8 * static_cast<size_t>(n + 1), nan);  // ≤ 4 directions (x, then y)
+  pair_d_.assign(kPairDoubles * static_cast<size_t>(n + 1),
+                 std::numeric_limits<double>::quiet_NaN());
   int max_segments = 0;
   double max_coord = 0.0;
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
@@ -552,6 +640,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
       if (s < 4) {
         dir4_[8 * static_cast<size_t>(a) + s] = static_cast<float>(u.x());
         dir4_[8 * static_cast<size_t>(a) + 4 + s] = static_cast<float>(u.y());
+        pair_d_[kPairDoubles * static_cast<size_t>(a) + 8 + s] = u.x();
+        pair_d_[kPairDoubles * static_cast<size_t>(a) + 12 + s] = u.y();
       }
       dirs_.push_back(u);
       dir_x_.push_back(static_cast<float>(u.x()));
@@ -610,6 +700,15 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     pf[8] = static_cast<float>(p.inv_2_pmin);
     pf[9] = static_cast<float>(p.inv_2_pmax);
     pf[10] = pf[11] = 0.0f;
+    double* pd = &pair_d_[kPairDoubles * static_cast<size_t>(a)];
+    pd[0] = ox;
+    pd[1] = oy;
+    pd[2] = p.range_m;
+    pd[3] = p.inv_2_pmin;
+    pd[4] = p.inv_2_pmax;
+    pd[5] = p.axis.x();
+    pd[6] = p.axis.y();
+    pd[7] = p.cos_half2;
     prepared_.push_back(p);
     origin_x_.push_back(p.origin.x());
     origin_y_.push_back(p.origin.y());
@@ -975,6 +1074,62 @@ void CirclingFast::FilterEq5() {
   for (int q = 0; q < num_cand_; ++q) seg_out[q] = ~uint64_t{0};
 }
 
+int CirclingFast::AppendShared(int a, int pos) {
+  // The footprints k > b overlapping a follow b in a's list; those with bit
+  // k in row b overlap b too. Branch-free compaction, ascending.
+  const int b = overlap_[pos];
+  const int end = overlap_begin_[a + 1];
+  const int begin = num_shared_;
+  if (static_cast<size_t>(num_shared_ + (end - pos) + 16) > shared_.size()) {
+    shared_.resize(2 * shared_.size() + (end - pos) + 16);
+  }
+  const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
+  int* out = shared_.data();
+  int n = num_shared_;
+  for (int q = pos + 1; q < end; ++q) {
+    const int k = overlap_[q];
+    out[n] = k;
+    n += static_cast<int>((row_j[k >> 6] >> (k & 63)) & 1);
+  }
+  num_shared_ = n;
+  return begin;
+}
+
+void CirclingFast::ExactPairs() {
+#if defined(SALIENT_CIRCLING_AVX)
+  const CirclingOptions& o = options_;
+  const size_t lanes = 4 * static_cast<size_t>(num_cand_) + 4;
+  if (ex_radius_.size() < lanes) {
+    ex_radius_.resize(lanes);
+    ex_cx_.resize(lanes);
+    ex_cy_.resize(lanes);
+    ex_ids_.resize(lanes);
+  }
+  ExactConstants k;
+  k.minb2 = o.min_baseline_m * o.min_baseline_m;
+  k.p_min = o.p_min_m;
+  k.p_max = o.p_max_m;
+  const int num_ids =
+      ExactPairsAvx(pair_d_.data(), cand_row_.data(), cand_pos_.data(), overlap_.data(), num_cand_,
+                    k, ex_radius_.data(), ex_cx_.data(), ex_cy_.data(), ex_ids_.data());
+  // The circles in order (pairs, then segments); the third-footprint list
+  // of a pair is built at its first circle, as in ProcessPair.
+  int last_q = -1, shared_begin = 0;
+  for (int t = 0; t < num_ids; ++t) {
+    const int id = ex_ids_[t];
+    const int q = id >> 2;
+    const int a = cand_row_[q];
+    const int b = overlap_[cand_pos_[q]];
+    if (q != last_q) {
+      shared_begin = AppendShared(a, cand_pos_[q]);
+      last_q = q;
+    }
+    circle_cands_.push_back(
+        {Vec2(ex_cx_[id], ex_cy_[id]), ex_radius_[id], a, b, id & 3, shared_begin, num_shared_});
+  }
+#endif
+}
+
 void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const int b = overlap_[pos];
   const CirclingOptions& o = options_;
@@ -998,8 +1153,6 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const double t_hi = (A - 2.0 * o.p_min_m * B) * pi.inv_2_pmin + 1e-9;
   const double t_lo = std::max(-B, (A - 2.0 * o.p_max_m * B) * pi.inv_2_pmax) - 1e-9;
   if (!(t_lo < t_hi)) return;
-  const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
-  const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
   int shared_begin = -1;  // shared_ list of this pair not built yet
   // Segments by chunks of 64: those of `segments` (chunk 0) or all (later
   // chunks), in order, each through the exact interval test and then eq. (3).
@@ -1026,18 +1179,7 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
       // and k, so k overlaps both i and j (bit k of row_i & row_j), listed
       // once per pair in shared_. The circle and its list go to
       // TestThirdFootprints.
-      if (shared_begin < 0) {
-        shared_begin = num_shared_;
-        if (static_cast<size_t>(num_shared_ + words_ * 64 + 16) > shared_.size()) {
-          shared_.resize(2 * shared_.size() + words_ * 64 + 16);
-        }
-        const int w0 = (b + 1) >> 6;
-        for (int word = w0; word < words_; ++word) {
-          uint64_t bits = row_i[word] & row_j[word];
-          if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
-          num_shared_ = AppendBits(bits, word << 6, shared_.data(), num_shared_);
-        }
-      }
+      if (shared_begin < 0) shared_begin = AppendShared(a, pos);
       circle_cands_.push_back({center, radius, a, b, s, shared_begin, num_shared_});
     }
   }
@@ -1236,8 +1378,12 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   num_cand_ = 0;
   SetStage1Constants();
   for (int a = 0; a < np; ++a) PairStage1(a);
-  FilterEq5();
-  for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);
+  if (avx_ && eq5_pretest_) {
+    ExactPairs();
+  } else {
+    FilterEq5();
+    for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);
+  }
   TestThirdFootprints(&out);
   last_circles_ = out.circles.size();
   last_confirmers_ = out.confirmers.size();

@@ -123,6 +123,13 @@ class CirclingFast {
   // Only the segments s < 64 whose bit is set in `segments` are tried (a
   // superset of those with circles); segments ≥ 64 all.
   void ProcessPair(int a, int pos, uint64_t segments);
+  // ProcessPair for all candidate pairs with vectorised exact tests (AVX;
+  // beams of at most four segments), in place of FilterEq5 + ProcessPair.
+  void ExactPairs();
+  // Lists the third-footprint candidates of pair (a, b = overlap_[pos]) (k >
+  // b overlapping a and b, ascending) at the end of shared_; returns the
+  // list's begin.
+  int AppendShared(int a, int pos);
   // Third footprints of all circle_cands_ (h)–(j): appends the circles with
   // support to `out`, in order.
   void TestThirdFootprints(CircleCloud* out);
@@ -195,9 +202,16 @@ class CirclingFast {
   // footprint, origins relative, then one all-NaN entry.
   std::vector<float> pair_f_;
   std::vector<float> dir_x_, dir_y_;  // dirs_ as floats
-  double coord_tol_ = 0.0;            // error bound of pair_f_'s coordinate differences
-  std::vector<Vec2> seg_rot_;         // Prepare's rotations (reused)
-  size_t last_circles_ = 0;           // output sizes of the previous call (reserve)
+  // (x, y, z, 1/(2(z + p_min)), 1/(2(z + p_max)), axis x, y, cos_half2, four
+  // segment directions x, then y (NaN-padded)) per footprint for
+  // ExactPairs, absolute; its lane results (4 per candidate pair) and the
+  // passing lanes.
+  std::vector<double> pair_d_;
+  std::vector<double> ex_radius_, ex_cx_, ex_cy_;
+  std::vector<int> ex_ids_;
+  double coord_tol_ = 0.0;     // error bound of pair_f_'s coordinate differences
+  std::vector<Vec2> seg_rot_;  // Prepare's rotations (reused)
+  size_t last_circles_ = 0;    // output sizes of the previous call (reserve)
   size_t last_confirmers_ = 0;
 };
 
