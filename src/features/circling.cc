@@ -1074,27 +1074,6 @@ void CirclingFast::FilterEq5() {
   for (int q = 0; q < num_cand_; ++q) seg_out[q] = ~uint64_t{0};
 }
 
-int CirclingFast::AppendShared(int a, int pos) {
-  // The footprints k > b overlapping a follow b in a's list; those with bit
-  // k in row b overlap b too. Branch-free compaction, ascending.
-  const int b = overlap_[pos];
-  const int end = overlap_begin_[a + 1];
-  const int begin = num_shared_;
-  if (static_cast<size_t>(num_shared_ + (end - pos) + 16) > shared_.size()) {
-    shared_.resize(2 * shared_.size() + (end - pos) + 16);
-  }
-  const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
-  int* out = shared_.data();
-  int n = num_shared_;
-  for (int q = pos + 1; q < end; ++q) {
-    const int k = overlap_[q];
-    out[n] = k;
-    n += static_cast<int>((row_j[k >> 6] >> (k & 63)) & 1);
-  }
-  num_shared_ = n;
-  return begin;
-}
-
 void CirclingFast::ExactPairs() {
 #if defined(SALIENT_CIRCLING_AVX)
   const CirclingOptions& o = options_;
@@ -1112,20 +1091,18 @@ void CirclingFast::ExactPairs() {
   const int num_ids =
       ExactPairsAvx(pair_d_.data(), cand_row_.data(), cand_pos_.data(), overlap_.data(), num_cand_,
                     k, ex_radius_.data(), ex_cx_.data(), ex_cy_.data(), ex_ids_.data());
-  // The circles in order (pairs, then segments); the third-footprint list
-  // of a pair is built at its first circle, as in ProcessPair.
-  int last_q = -1, shared_begin = 0;
+  // The circles in order (pairs, then segments), as ProcessPair appends
+  // them.
+  const size_t first = circle_cands_.size();
+  circle_cands_.resize(first + num_ids);
+  CircleCand* out = circle_cands_.data() + first;
   for (int t = 0; t < num_ids; ++t) {
     const int id = ex_ids_[t];
     const int q = id >> 2;
     const int a = cand_row_[q];
-    const int b = overlap_[cand_pos_[q]];
-    if (q != last_q) {
-      shared_begin = AppendShared(a, cand_pos_[q]);
-      last_q = q;
-    }
-    circle_cands_.push_back(
-        {Vec2(ex_cx_[id], ex_cy_[id]), ex_radius_[id], a, b, id & 3, shared_begin, num_shared_});
+    const int pos = cand_pos_[q];
+    out[t] = {Vec2(ex_cx_[id], ex_cy_[id]), ex_radius_[id], a, overlap_[pos], id & 3, pos + 1,
+              overlap_begin_[a + 1]};
   }
 #endif
 }
@@ -1153,7 +1130,6 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const double t_hi = (A - 2.0 * o.p_min_m * B) * pi.inv_2_pmin + 1e-9;
   const double t_lo = std::max(-B, (A - 2.0 * o.p_max_m * B) * pi.inv_2_pmax) - 1e-9;
   if (!(t_lo < t_hi)) return;
-  int shared_begin = -1;  // shared_ list of this pair not built yet
   // Segments by chunks of 64: those of `segments` (chunk 0) or all (later
   // chunks), in order, each through the exact interval test and then eq. (3).
   for (int s0 = 0; s0 < pi.num_segments; s0 += 64) {
@@ -1176,11 +1152,10 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
       const double wa = w.dot(pj.axis);
       if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
       // Third footprints k > j: the centre lies in the sector boxes of i, j
-      // and k, so k overlaps both i and j (bit k of row_i & row_j), listed
-      // once per pair in shared_. The circle and its list go to
-      // TestThirdFootprints.
-      if (shared_begin < 0) shared_begin = AppendShared(a, pos);
-      circle_cands_.push_back({center, radius, a, b, s, shared_begin, num_shared_});
+      // and k, so k overlaps both i and j: k follows j in i's overlap list
+      // (from pos + 1 to the row's end) and has bit k in row j, which
+      // TestThirdFootprints tests.
+      circle_cands_.push_back({center, radius, a, b, s, pos + 1, overlap_begin_[a + 1]});
     }
   }
 }
@@ -1188,24 +1163,35 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
 #if defined(SALIENT_CIRCLING_AVX)
 // TestThirdFootprints' squared (i) pass eight k at a time (the same double
 // operations lane by lane, so the same (circle, k) pass), kept pairs
-// compress-stored in order. `shared` is readable eight entries past each
-// list (masked lanes are not loaded).
+// compress-stored in order. `overlap` is readable eight entries past each
+// list; k without bit k in row `second` of `adjacency` (words per row) are
+// masked off, and masked lanes are not loaded.
 __attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx512(
-    const CircleCand* cands, int num_cands, const int* shared, const double* ox, const double* oy,
-    const double* z, double sigma, int* tri_circle, int* tri_k) {
+    const CircleCand* cands, int num_cands, const int* overlap, const uint64_t* adjacency,
+    int words, const double* ox, const double* oy, const double* z, double sigma, int* tri_circle,
+    int* tri_k) {
   const __m512d sig = _mm512_set1_pd(sigma);
   const __m512d zero = _mm512_setzero_pd();
+  const __m512i ones = _mm512_set1_epi64(1);
+  const __m256i low6 = _mm256_set1_epi32(63);
   int n = 0;
   for (int ci = 0; ci < num_cands; ++ci) {
     const CircleCand& c = cands[ci];
     const __m512d cx = _mm512_set1_pd(c.center.x()), cy = _mm512_set1_pd(c.center.y());
     const __m512d radius = _mm512_set1_pd(c.radius_m);
     const __m512i circle = _mm512_set1_epi32(ci);
-    for (int q = c.shared_begin; q < c.shared_end; q += 8) {
-      const __mmask8 valid = c.shared_end - q >= 8
-                                 ? static_cast<__mmask8>(0xff)
-                                 : static_cast<__mmask8>((1u << (c.shared_end - q)) - 1);
-      const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(shared + q));
+    const long long* row_j =
+        reinterpret_cast<const long long*>(adjacency + static_cast<size_t>(c.second) * words);
+    for (int q = c.list_begin; q < c.list_end; q += 8) {
+      const __mmask8 in_list = c.list_end - q >= 8
+                                   ? static_cast<__mmask8>(0xff)
+                                   : static_cast<__mmask8>((1u << (c.list_end - q)) - 1);
+      const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(overlap + q));
+      // Bit k of row j: word k >> 6, bit k & 63.
+      const __m512i word = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), in_list,
+                                                       _mm256_srli_epi32(k, 6), row_j, 8);
+      const __m512i bit = _mm512_srlv_epi64(word, _mm512_cvtepi32_epi64(_mm256_and_si256(k, low6)));
+      const __mmask8 valid = _mm512_mask_test_epi64_mask(in_list, bit, ones);
       const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, k, ox, 8));
       const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, k, oy, 8));
       const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, k, z, 8);
@@ -1230,23 +1216,26 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   const double minb2 = o.min_baseline_m * o.min_baseline_m;
   // Flat loops over all circles of the window (independent iterations, no
   // per-circle latency chain). First the squared form of (i) for every
-  // (circle, shared k), without branches: (circle, k) kept in order.
+  // (circle, k overlapping i and j), without branches: (circle, k) kept in
+  // order.
   size_t total = 0;
-  for (const CircleCand& c : circle_cands_) total += c.shared_end - c.shared_begin;
+  for (const CircleCand& c : circle_cands_) total += c.list_end - c.list_begin;
   tri_circle_.resize(total + 16);
   tri_k_.resize(total + 16);
   int n = 0;
 #if defined(SALIENT_CIRCLING_AVX)
   if (avx512_) {
     n = SquaredTangencyAvx512(circle_cands_.data(), static_cast<int>(circle_cands_.size()),
-                              shared_.data(), origin_x_.data(), origin_y_.data(), range_.data(),
-                              o.sigma_m, tri_circle_.data(), tri_k_.data());
+                              overlap_.data(), adjacency_.data(), words_, origin_x_.data(),
+                              origin_y_.data(), range_.data(), o.sigma_m, tri_circle_.data(),
+                              tri_k_.data());
   } else
 #endif
     for (int ci = 0; ci < static_cast<int>(circle_cands_.size()); ++ci) {
       const CircleCand& c = circle_cands_[ci];
-      for (int q = c.shared_begin; q < c.shared_end; ++q) {
-        const int k = shared_[q];
+      const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(c.second) * words_;
+      for (int q = c.list_begin; q < c.list_end; ++q) {
+        const int k = overlap_[q];
         const Prepared& pk = prepared_[k];
         const Vec2 v = c.center - pk.origin;
         // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
@@ -1255,7 +1244,8 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
         const double hi = c.radius_m + pk.range_m + o.sigma_m;
         tri_circle_[n] = ci;
         tri_k_[n] = k;
-        n += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+        n += static_cast<int>((row_j[k >> 6] >> (k & 63)) & 1) & (dist2 < hi * hi) &
+             !((lo > 0.0) & !(dist2 > lo * lo));
       }
     }
   // Then the exact tests ((i), the third beam, the baselines), compacted the
@@ -1328,7 +1318,6 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   Prepare(fp);
   const int np = static_cast<int>(prepared_.size());
   words_ = (np + 63) / 64;
-  num_shared_ = 0;
   circle_cands_.clear();
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes

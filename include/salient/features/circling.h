@@ -30,10 +30,12 @@
 //     (FilterEq5), both with conservative margins, which also name the
 //     segments that may pass;
 //  3. repeats the exact double tests on the surviving pairs (i < j) in input
-//     order (ProcessPair), so circles come out in the reference order
-//     without sorting;
+//     order (ProcessPair; with AVX, ExactPairs instead of FilterEq5 +
+//     ProcessPair: the same double operations, one segment per lane), so
+//     circles come out in the reference order without sorting;
 //  4. takes third footprints k > j from the footprints overlapping both i
-//     and j (the centre lies in all three boxes) and tests them for all
+//     and j (the centre lies in all three boxes: k follows j in i's list and
+//     has bit k in row j) and tests them for all
 //     circles in flat loops (TestThirdFootprints).
 #ifndef SALIENT_FEATURES_CIRCLING_H_
 #define SALIENT_FEATURES_CIRCLING_H_
@@ -126,19 +128,16 @@ class CirclingFast {
   // ProcessPair for all candidate pairs with vectorised exact tests (AVX;
   // beams of at most four segments), in place of FilterEq5 + ProcessPair.
   void ExactPairs();
-  // Lists the third-footprint candidates of pair (a, b = overlap_[pos]) (k >
-  // b overlapping a and b, ascending) at the end of shared_; returns the
-  // list's begin.
-  int AppendShared(int a, int pos);
   // Third footprints of all circle_cands_ (h)–(j): appends the circles with
   // support to `out`, in order.
   void TestThirdFootprints(CircleCloud* out);
   struct CircleCand;
   // TestThirdFootprints' squared pass with AVX-512 (only called when the CPU
   // has it); returns the number of kept (circle, k).
-  static int SquaredTangencyAvx512(const CircleCand* cands, int num_cands, const int* shared,
-                                   const double* ox, const double* oy, const double* z,
-                                   double sigma, int* tri_circle, int* tri_k);
+  static int SquaredTangencyAvx512(const CircleCand* cands, int num_cands, const int* overlap,
+                                   const uint64_t* adjacency, int words, const double* ox,
+                                   const double* oy, const double* z, double sigma, int* tri_circle,
+                                   int* tri_k);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
@@ -181,17 +180,16 @@ class CirclingFast {
   std::vector<float> dir4_;
   bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
   // Circles of pairs passing (g) and eq. (5), in output order, with their
-  // third-footprint candidates shared_[shared_begin, shared_end) (k > j
-  // overlapping i and j; one list per pair).
+  // third-footprint candidates: overlap_[list_begin, list_end) are the k > j
+  // overlapping i (the rest of i's list after j); those with bit k in row j
+  // overlap j too.
   struct CircleCand {
     Vec2 center;
     double radius_m;
     int first, second, segment;  // prepared indices a, b; segment s
-    int shared_begin, shared_end;
+    int list_begin, list_end;
   };
   std::vector<CircleCand> circle_cands_;
-  std::vector<int> shared_;  // [0, num_shared_) used
-  int num_shared_ = 0;
   std::vector<int> tri_circle_, tri_k_;  // (circle, k) passing the squared (i)
   std::vector<int> support_;
   // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
