@@ -1182,14 +1182,21 @@ __attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx51
     const __m512i circle = _mm512_set1_epi32(ci);
     const long long* row_j =
         reinterpret_cast<const long long*>(adjacency + static_cast<size_t>(c.second) * words);
+    // Rows of up to 512 bits in a register (words past the row masked to 0).
+    const __m512i row_reg =
+        words <= 8 ? _mm512_maskz_loadu_epi64(static_cast<__mmask8>((1u << words) - 1), row_j)
+                   : _mm512_setzero_si512();
     for (int q = c.list_begin; q < c.list_end; q += 8) {
       const __mmask8 in_list = c.list_end - q >= 8
                                    ? static_cast<__mmask8>(0xff)
                                    : static_cast<__mmask8>((1u << (c.list_end - q)) - 1);
       const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(overlap + q));
       // Bit k of row j: word k >> 6, bit k & 63.
-      const __m512i word = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), in_list,
-                                                       _mm256_srli_epi32(k, 6), row_j, 8);
+      const __m256i word_index = _mm256_srli_epi32(k, 6);
+      const __m512i word =
+          words <= 8
+              ? _mm512_permutexvar_epi64(_mm512_cvtepu32_epi64(word_index), row_reg)
+              : _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), in_list, word_index, row_j, 8);
       const __m512i bit = _mm512_srlv_epi64(word, _mm512_cvtepi32_epi64(_mm256_and_si256(k, low6)));
       const __mmask8 valid = _mm512_mask_test_epi64_mask(in_list, bit, ones);
       const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, k, ox, 8));
@@ -1268,13 +1275,16 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   for (int t = 0; t < kept; ++t) ++support_[tri_circle_[t]];
   // Circles with support, in order (pairs, then segments), each with its
   // confirmers ascending.
-  out->confirmers.reserve(out->confirmers.size() + kept);
-  for (int t = 0; t < kept; ++t) out->confirmers.push_back(prepared_[tri_k_[t]].index);
-  int begin = 0;
+  // `out` is empty. Branch-free: every candidate is written at the next
+  // slot, which only those with support keep.
+  out->confirmers.resize(kept);
+  for (int t = 0; t < kept; ++t) out->confirmers[t] = prepared_[tri_k_[t]].index;
+  out->circles.resize(circle_cands_.size());
+  CircleHypothesis* circles = out->circles.data();
+  int num_circles = 0, begin = 0;
   for (size_t ci = 0; ci < circle_cands_.size(); ++ci) {
-    if (support_[ci] == 0) continue;
     const CircleCand& c = circle_cands_[ci];
-    CircleHypothesis h;
+    CircleHypothesis& h = circles[num_circles];
     h.center = c.center;
     h.radius_m = c.radius_m;
     h.first = prepared_[c.first].index;
@@ -1283,8 +1293,9 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
     h.support = support_[ci];
     h.confirm_begin = begin;
     begin += h.support;
-    out->circles.push_back(h);
+    num_circles += h.support > 0;
   }
+  out->circles.resize(num_circles);
 }
 
 bool CirclingFast::PairMayHaveCircle(int a, int b) const {
@@ -1362,8 +1373,6 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
-  out.circles.reserve(last_circles_);
-  out.confirmers.reserve(last_confirmers_);
   num_cand_ = 0;
   SetStage1Constants();
   for (int a = 0; a < np; ++a) PairStage1(a);
@@ -1374,8 +1383,6 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
     for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);
   }
   TestThirdFootprints(&out);
-  last_circles_ = out.circles.size();
-  last_confirmers_ = out.confirmers.size();
   return out;
 }
 

@@ -128,8 +128,8 @@ class CirclingFast {
   // ProcessPair for all candidate pairs with vectorised exact tests (AVX;
   // beams of at most four segments), in place of FilterEq5 + ProcessPair.
   void ExactPairs();
-  // Third footprints of all circle_cands_ (h)–(j): appends the circles with
-  // support to `out`, in order.
+  // Third footprints of all circle_cands_ (h)–(j): fills the empty `out`
+  // with the circles with support, in order.
   void TestThirdFootprints(CircleCloud* out);
   struct CircleCand;
   // TestThirdFootprints' squared pass with AVX-512 (only called when the CPU
@@ -209,8 +209,6 @@ class CirclingFast {
   std::vector<int> ex_ids_;
   double coord_tol_ = 0.0;     // error bound of pair_f_'s coordinate differences
   std::vector<Vec2> seg_rot_;  // Prepare's rotations (reused)
-  size_t last_circles_ = 0;    // output sizes of the previous call (reserve)
-  size_t last_confirmers_ = 0;
 };
 
 }  // namespace salient
