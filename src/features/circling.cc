@@ -561,9 +561,6 @@ CirclingFast::CirclingFast(const CirclingOptions& options, CirclingSimd max_simd
 void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const CirclingOptions& o = options_;
   prepared_.clear();
-  origin_x_.clear();
-  origin_y_.clear();
-  range_.clear();
   dirs_.clear();
   dir_x_.clear();
   dir_y_.clear();
@@ -589,8 +586,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   // pair tests.
   pair_f_.assign(kPairFloats * static_cast<size_t>(n + 1), nan);
   dir4_.assign(8 * static_cast<size_t>(n + 1), nan);  // ≤ 4 directions (x, then y)
-  pair_d_.assign(kPairDoubles * static_cast<size_t>(n + 1),
-                 std::numeric_limits<double>::quiet_NaN());
+  // Every prepared entry of pair_d_ is written whole below.
+  pair_d_.resize(kPairDoubles * static_cast<size_t>(n + 1));
   int max_segments = 0;
   double max_coord = 0.0;
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
@@ -709,10 +706,10 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     pd[5] = p.axis.x();
     pd[6] = p.axis.y();
     pd[7] = p.cos_half2;
+    for (int s = p.num_segments; s < 4; ++s) {
+      pd[8 + s] = pd[12 + s] = std::numeric_limits<double>::quiet_NaN();
+    }
     prepared_.push_back(p);
-    origin_x_.push_back(p.origin.x());
-    origin_y_.push_back(p.origin.y());
-    range_.push_back(p.range_m);
   }
   // Bound on the error of a float coordinate difference (≥ 16× the
   // rounding 2^-24 |x| of each coordinate).
@@ -1165,11 +1162,11 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
 // operations lane by lane, so the same (circle, k) pass), kept pairs
 // compress-stored in order. `overlap` is readable eight entries past each
 // list; k without bit k in row `second` of `adjacency` (words per row) are
-// masked off, and masked lanes are not loaded.
+// masked off, and masked lanes are not loaded. Origins and ranges of k are
+// read from the pair_d_ records `rec`.
 __attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx512(
     const CircleCand* cands, int num_cands, const int* overlap, const uint64_t* adjacency,
-    int words, const double* ox, const double* oy, const double* z, double sigma, int* tri_circle,
-    int* tri_k) {
+    int words, const double* rec, double sigma, int* tri_circle, int* tri_k) {
   const __m512d sig = _mm512_set1_pd(sigma);
   const __m512d zero = _mm512_setzero_pd();
   const __m512i ones = _mm512_set1_epi64(1);
@@ -1199,9 +1196,10 @@ __attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx51
               : _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), in_list, word_index, row_j, 8);
       const __m512i bit = _mm512_srlv_epi64(word, _mm512_cvtepi32_epi64(_mm256_and_si256(k, low6)));
       const __mmask8 valid = _mm512_mask_test_epi64_mask(in_list, bit, ones);
-      const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, k, ox, 8));
-      const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, k, oy, 8));
-      const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, k, z, 8);
+      const __m256i rk = _mm256_slli_epi32(k, 4);  // k · kPairDoubles
+      const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, rk, rec, 8));
+      const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, rk, rec + 1, 8));
+      const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, rk, rec + 2, 8);
       const __m512d dist2 = _mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vy, vy));
       const __m512d lo = _mm512_sub_pd(_mm512_add_pd(radius, zk), sig);
       const __m512d hi = _mm512_add_pd(_mm512_add_pd(radius, zk), sig);
@@ -1233,9 +1231,8 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
 #if defined(SALIENT_CIRCLING_AVX)
   if (avx512_) {
     n = SquaredTangencyAvx512(circle_cands_.data(), static_cast<int>(circle_cands_.size()),
-                              overlap_.data(), adjacency_.data(), words_, origin_x_.data(),
-                              origin_y_.data(), range_.data(), o.sigma_m, tri_circle_.data(),
-                              tri_k_.data());
+                              overlap_.data(), adjacency_.data(), words_, pair_d_.data(), o.sigma_m,
+                              tri_circle_.data(), tri_k_.data());
   } else
 #endif
     for (int ci = 0; ci < static_cast<int>(circle_cands_.size()); ++ci) {

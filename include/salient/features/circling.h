@@ -135,9 +135,8 @@ class CirclingFast {
   // TestThirdFootprints' squared pass with AVX-512 (only called when the CPU
   // has it); returns the number of kept (circle, k).
   static int SquaredTangencyAvx512(const CircleCand* cands, int num_cands, const int* overlap,
-                                   const uint64_t* adjacency, int words, const double* ox,
-                                   const double* oy, const double* z, double sigma, int* tri_circle,
-                                   int* tri_k);
+                                   const uint64_t* adjacency, int words, const double* rec,
+                                   double sigma, int* tri_circle, int* tri_k);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
@@ -153,11 +152,10 @@ class CirclingFast {
   void FilterEq5();
 
   CirclingOptions options_;
-  bool avx_ = false;                                 // AVX paths (box pass, pair stage 1)
-  bool avx512_ = false;                              // AVX-512 paths
-  std::vector<Prepared> prepared_;                   // in input order
-  std::vector<double> origin_x_, origin_y_, range_;  // prepared_ as SoA
-  std::vector<Vec2> dirs_;                           // segment directions φ1 (unit vectors)
+  bool avx_ = false;                // AVX paths (box pass, pair stage 1)
+  bool avx512_ = false;             // AVX-512 paths
+  std::vector<Prepared> prepared_;  // in input order
+  std::vector<Vec2> dirs_;          // segment directions φ1 (unit vectors)
   // Upper-triangular overlap matrix of the prepared footprints' boxes (bit
   // b of row a set for overlapping b > a), one row of words_ 64-bit words
   // per footprint (np²/8 bytes).
