@@ -206,12 +206,15 @@ __attribute__((target("avx512f"))) inline __m512 Rows4(const float* pair_f, int 
   return _mm512_insertf32x4(v, _mm_loadu_ps(pair_f + floats * index[12]), 3);
 }
 
-// Stage1Avx sixteen pairs at a time (the same float operations lane by
-// lane, so the same pairs pass); passing positions compress-stored.
+// Stage1Avx sixteen pairs at a time (the same tests lane by lane, with
+// FMA contractions that only make the float forms more accurate, far inside
+// the margins); passing positions compress-stored, with their footprints b
+// (cols) and the segments s < 4 whose window test passed (segs, bit s).
 __attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, const float* pair_f,
                                                            int floats, const int* overlap,
                                                            int num_overlap, int first_pos,
-                                                           int* pairs, int num_pairs) {
+                                                           int* pairs, int num_pairs, int* cols,
+                                                           int* segs) {
   const __m512 ox = _mm512_set1_ps(r.ox), oy = _mm512_set1_ps(r.oy);
   const __m512 zi = _mm512_set1_ps(r.zi), zzi = _mm512_set1_ps(r.zzi);
   const __m512 inv_pmin = _mm512_set1_ps(r.inv_pmin), inv_pmax = _mm512_set1_ps(r.inv_pmax);
@@ -251,10 +254,14 @@ __attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, c
                       _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
         tol_t);
     __mmask16 any = 0;
+    __m512i seg = _mm512_setzero_si512();  // bit s: segment s < 4 may pass
     for (int s = 0; s < r.num_segments; ++s) {
       const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, _mm512_set1_ps(r.ux[s])),
                                      _mm512_mul_ps(dy, _mm512_set1_ps(r.uy[s])));
-      any |= _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+      const __mmask16 pass =
+          _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+      any |= pass;
+      seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(s < 4 ? 1 << s : 0));
     }
     // |B| − tol_m as max(B, −B) − tol_m (the same value).
     const __m512 dz = _mm512_sub_ps(_mm512_max_ps(B, _mm512_sub_ps(zero, B)), tol_m);
@@ -266,6 +273,8 @@ __attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, c
     const __mmask16 ok = any & static_cast<__mmask16>(~(bad_dz | bad_d)) & valid;
     _mm512_mask_compressstoreu_epi32(pairs + num_pairs, ok,
                                      _mm512_add_epi32(_mm512_set1_epi32(first_pos + q0), lanes));
+    _mm512_mask_compressstoreu_epi32(cols + num_pairs, ok, _mm512_loadu_si512(overlap + q0));
+    _mm512_mask_compressstoreu_epi32(segs + num_pairs, ok, seg);
     num_pairs += __builtin_popcount(ok);
   }
   return num_pairs;
@@ -275,119 +284,6 @@ __attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, c
 struct ExactConstants {
   double minb2, p_min, p_max;
 };
-
-// The float constants of FilterEq5.
-struct Eq5Constants {
-  float r_err, min_den, tol_rel, tol_abs, tol_d2, two_pmin, two_pmax, tol_m;
-};
-
-// Transposes rows (4 floats at base + stride · index[l], l < 16) into four
-// vectors of 16 lanes (columns 0…3).
-__attribute__((target("avx512f"))) inline void Columns16(const float* base, int stride,
-                                                         const int* index, __m512* c0, __m512* c1,
-                                                         __m512* c2, __m512* c3) {
-  __m512 r[4];
-  for (int l = 0; l < 4; ++l) {
-    __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(base + stride * index[l]));
-    v = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 4]), 1);
-    v = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 8]), 2);
-    r[l] = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 12]), 3);
-  }
-  const __m512 t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
-  const __m512 t2 = _mm512_unpacklo_ps(r[2], r[3]), t3 = _mm512_unpackhi_ps(r[2], r[3]);
-  *c0 = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-  *c1 = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-  *c2 = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-  *c3 = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-}
-
-// FilterEq5's SSE loop sixteen pairs at a time (the same float operations
-// lane by lane, so the same pairs and segments pass), compacting in place;
-// returns the kept count. The arrays are readable 15 entries past n (all-NaN
-// padding entries).
-__attribute__((target("avx512f,popcnt"))) int FilterEq5Avx512(const Eq5Constants& k,
-                                                              const float* pair_f, int floats,
-                                                              const float* dir4, const int* overlap,
-                                                              int n, int* cand_pos, int* cand_row,
-                                                              uint64_t* cand_seg) {
-  const __m512 r_err = _mm512_set1_ps(k.r_err), min_den = _mm512_set1_ps(k.min_den);
-  const __m512 tol_rel = _mm512_set1_ps(k.tol_rel), tol_abs = _mm512_set1_ps(k.tol_abs);
-  const __m512 tol_d2 = _mm512_set1_ps(k.tol_d2), tol_m = _mm512_set1_ps(k.tol_m);
-  const __m512 two_pmin = _mm512_set1_ps(k.two_pmin), two_pmax = _mm512_set1_ps(k.two_pmax);
-  const __m512 two = _mm512_set1_ps(2.0f), one = _mm512_set1_ps(1.0f);
-  const __m512 zero = _mm512_setzero_ps();
-  int kept = 0;
-  for (int q0 = 0; q0 < n; q0 += 16) {
-    const __mmask16 valid = n - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (n - q0)) - 1);
-    int pos[16], row[16], col[16];
-    for (int l = 0; l < 16; ++l) {
-      pos[l] = cand_pos[q0 + l];
-      row[l] = cand_row[q0 + l];
-      col[l] = overlap[pos[l]];
-    }
-    __m512 bx, by, zj, zzj, npx, npy, nmx, nmy, ox, oy, zi, zzi, inv_pmin, inv_pmax, p0, p1;
-    Columns16(pair_f, floats, col, &bx, &by, &zj, &zzj);
-    Columns16(pair_f + 4, floats, col, &npx, &npy, &nmx, &nmy);
-    Columns16(pair_f, floats, row, &ox, &oy, &zi, &zzi);
-    Columns16(pair_f + 8, floats, row, &inv_pmin, &inv_pmax, &p0, &p1);
-    __m512 ux[4], uy[4];
-    Columns16(dir4, 8, row, &ux[0], &ux[1], &ux[2], &ux[3]);
-    Columns16(dir4 + 4, 8, row, &uy[0], &uy[1], &uy[2], &uy[3]);
-    const __m512 dx = _mm512_sub_ps(bx, ox);
-    const __m512 dy = _mm512_sub_ps(by, oy);
-    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
-    const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
-    const __m512 B = _mm512_sub_ps(zj, zi);
-    const __m512 tol_t = _mm512_add_ps(
-        _mm512_add_ps(tol_abs, _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
-        _mm512_mul_ps(tol_d2, d2));
-    const __m512 t_hi =
-        _mm512_add_ps(_mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
-    const __m512 t_lo = _mm512_sub_ps(
-        _mm512_max_ps(_mm512_sub_ps(zero, B),
-                      _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
-        tol_t);
-    const __m512 cp =
-        _mm512_sub_ps(zero, _mm512_add_ps(_mm512_mul_ps(npx, dx), _mm512_mul_ps(npy, dy)));
-    const __m512 cm =
-        _mm512_sub_ps(zero, _mm512_add_ps(_mm512_mul_ps(nmx, dx), _mm512_mul_ps(nmy, dy)));
-    __mmask16 any = 0;
-    __m512i seg = _mm512_setzero_si512();
-    for (int s = 0; s < 4; ++s) {
-      const __m512 sx = ux[s], sy = uy[s];
-      const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, sx), _mm512_mul_ps(dy, sy));
-      const __mmask16 in_window =
-          _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
-      const __m512 den = _mm512_mul_ps(two, _mm512_add_ps(t, B));
-      const __m512 num = _mm512_sub_ps(A, _mm512_mul_ps(_mm512_mul_ps(two, zi), t));
-      const __m512 inv_den = _mm512_div_ps(one, den);
-      const __m512 reach_c = _mm512_add_ps(zi, _mm512_mul_ps(num, inv_den));
-      const __m512 lim = _mm512_sub_ps(zero, _mm512_add_ps(tol_m, _mm512_mul_ps(r_err, inv_den)));
-      const __m512 fp = _mm512_add_ps(
-          cp,
-          _mm512_mul_ps(reach_c, _mm512_add_ps(_mm512_mul_ps(npx, sx), _mm512_mul_ps(npy, sy))));
-      const __m512 fm = _mm512_add_ps(
-          cm,
-          _mm512_mul_ps(reach_c, _mm512_add_ps(_mm512_mul_ps(nmx, sx), _mm512_mul_ps(nmy, sy))));
-      const __mmask16 in_beam =
-          _mm512_cmp_ps_mask(den, min_den, _CMP_LE_OQ) |
-          (_mm512_cmp_ps_mask(fp, lim, _CMP_GE_OQ) & _mm512_cmp_ps_mask(fm, lim, _CMP_GE_OQ));
-      const __mmask16 pass = in_window & in_beam;
-      any |= pass;
-      seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(1 << s));
-    }
-    const __mmask16 m = any & valid;
-    int segs[16];
-    _mm512_storeu_si512(segs, seg);
-    for (int l = 0; l < 16; ++l) {  // in place: kept ≤ q0 + l, already read
-      cand_pos[kept] = pos[l];
-      cand_row[kept] = row[l];
-      cand_seg[kept] = static_cast<uint32_t>(segs[l]);
-      kept += (m >> l) & 1;
-    }
-  }
-  return kept;
-}
 
 // ProcessPair's exact tests (eq. (3), (g), eq. (5)) for the candidate pairs
 // q < n, the four segments of a pair in the four lanes: the same double
@@ -464,6 +360,109 @@ __attribute__((target("avx"))) int ExactPairsAvx(const double* rec, const int* c
       ids[num_ids] = 4 * q + l;
       num_ids += (m >> l) & 1;
     }
+  }
+  return num_ids;
+}
+
+// Arithmetic of ExactLanesAvx512 that the compiler may not contract into
+// FMA (the opaque rounding-mode forms), so that each lane computes exactly
+// the IEEE operations of ProcessPair.
+__attribute__((target("avx512f"))) inline __m512d Mul(__m512d a, __m512d b) {
+  return _mm512_mul_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
+}
+__attribute__((target("avx512f"))) inline __m512d Add(__m512d a, __m512d b) {
+  return _mm512_add_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
+}
+__attribute__((target("avx512f"))) inline __m512d Sub(__m512d a, __m512d b) {
+  return _mm512_sub_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
+}
+
+// ExactPairsAvx on (pair, segment) lanes, eight at a time: for candidate
+// pair q (footprints cand_row[q], cand_col[q]), the segments s whose bit is
+// set in segs[q] (a superset of those that pass: PairStage1's conservative
+// window test per segment), lane 4q + s. The same double operations lane by
+// lane as ProcessPair. Compress-stores the passing lanes' 4q + s (ids),
+// radius and centre in order; returns their count. `lanes` is scratch of
+// 4n + 16 entries, the outputs need room for 4n + 8.
+__attribute__((target("avx512f,popcnt"))) int ExactLanesAvx512(
+    const double* rec, const int* cand_row, const int* cand_col, const int* segs, int n,
+    const ExactConstants& k, int* lanes, double* radius, double* cx, double* cy, int* ids) {
+  if (n == 0) return 0;
+  // Lanes 4q + s of the set bits, ascending: for each q the offsets of its
+  // bits (table row segs[q]), four stored, popcount kept.
+  alignas(16) static const int kOffsets[16][4] = {
+      {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+      {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+      {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+  int num_lanes = 0;
+  for (int q = 0; q < n; ++q) {
+    const int m = segs[q] & 15;
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(lanes + num_lanes),
+                     _mm_add_epi32(_mm_set1_epi32(4 * q),
+                                   _mm_load_si128(reinterpret_cast<const __m128i*>(kOffsets[m]))));
+    num_lanes += __builtin_popcount(m);
+  }
+  for (int l = 0; l < 8; ++l) lanes[num_lanes + l] = lanes[0];  // valid, masked off
+  const __m512d minb2 = _mm512_set1_pd(k.minb2);
+  const __m512d p_min = _mm512_set1_pd(k.p_min), p_max = _mm512_set1_pd(k.p_max);
+  const __m512d two_pmin = _mm512_set1_pd(2.0 * k.p_min), two_pmax = _mm512_set1_pd(2.0 * k.p_max);
+  const __m512d two = _mm512_set1_pd(2.0), eps = _mm512_set1_pd(1e-9);
+  const __m512d min_den = _mm512_set1_pd(2e-12), zero = _mm512_setzero_pd();
+  const __m512i sign = _mm512_set1_epi64(static_cast<long long>(0x8000000000000000ull));
+  int num_ids = 0;
+  for (int l0 = 0; l0 < num_lanes; l0 += 8) {
+    const __mmask8 valid = num_lanes - l0 >= 8
+                               ? static_cast<__mmask8>(0xff)
+                               : static_cast<__mmask8>((1u << (num_lanes - l0)) - 1);
+    const __m256i id = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes + l0));
+    const __m256i q = _mm256_srli_epi32(id, 2);
+    const __m256i s = _mm256_and_si256(id, _mm256_set1_epi32(3));
+    const __m256i ra = _mm256_slli_epi32(_mm256_i32gather_epi32(cand_row, q, 4), 4);
+    const __m256i rb = _mm256_slli_epi32(_mm256_i32gather_epi32(cand_col, q, 4), 4);
+    const __m512d xi = _mm512_i32gather_pd(ra, rec, 8), yi = _mm512_i32gather_pd(ra, rec + 1, 8);
+    const __m512d zi = _mm512_i32gather_pd(ra, rec + 2, 8);
+    const __m512d xj = _mm512_i32gather_pd(rb, rec, 8), yj = _mm512_i32gather_pd(rb, rec + 1, 8);
+    const __m512d zj = _mm512_i32gather_pd(rb, rec + 2, 8);
+    const __m512d dx = Sub(xj, xi), dy = Sub(yj, yi);
+    const __m512d d2 = Add(Mul(dx, dx), Mul(dy, dy));
+    const __m512d zz = Sub(Mul(zi, zi), Mul(zj, zj));
+    const __m512d A = Add(zz, d2);
+    const __m512d B = Sub(zj, zi);
+    const __m512d t_hi =
+        Add(Mul(Sub(A, Mul(two_pmin, B)), _mm512_i32gather_pd(ra, rec + 3, 8)), eps);
+    const __m512d neg_b = _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(B), sign));
+    const __m512d t_lo = Sub(
+        _mm512_max_pd(Mul(Sub(A, Mul(two_pmax, B)), _mm512_i32gather_pd(ra, rec + 4, 8)), neg_b),
+        eps);
+    const __m256i rs = _mm256_add_epi32(ra, s);
+    const __m512d ux = _mm512_i32gather_pd(rs, rec + 8, 8);
+    const __m512d uy = _mm512_i32gather_pd(rs, rec + 12, 8);
+    const __m512d t = Add(Mul(dx, ux), Mul(dy, uy));
+    const __m512d den = Mul(two, Sub(Add(t, zj), zi));
+    const __m512d num = Add(Sub(zz, Mul(Mul(two, zi), t)), d2);
+    const __m512d r = _mm512_div_round_pd(num, den, _MM_FROUND_CUR_DIRECTION);
+    const __m512d reach = Add(zi, r);
+    const __m512d c_x = Add(xi, Mul(reach, ux));
+    const __m512d c_y = Add(yi, Mul(reach, uy));
+    const __m512d wx = Sub(c_x, xj), wy = Sub(c_y, yj);
+    const __m512d wa = Add(Mul(wx, _mm512_i32gather_pd(rb, rec + 5, 8)),
+                           Mul(wy, _mm512_i32gather_pd(rb, rec + 6, 8)));
+    const __m512d w2 = Add(Mul(wx, wx), Mul(wy, wy));
+    // ProcessPair's rejections (as in ExactPairsAvx).
+    __mmask8 ok = _mm512_mask_cmp_pd_mask(valid, d2, minb2, _CMP_NLT_UQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, t, t_lo, _CMP_GT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, t, t_hi, _CMP_LT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, _mm512_abs_pd(den), min_den, _CMP_NLT_UQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, r, p_min, _CMP_GT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, r, p_max, _CMP_LT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, wa, zero, _CMP_NLT_UQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, Mul(wa, wa), Mul(w2, _mm512_i32gather_pd(rb, rec + 7, 8)),
+                                 _CMP_NLT_UQ);
+    _mm512_mask_compressstoreu_pd(radius + num_ids, ok, r);
+    _mm512_mask_compressstoreu_pd(cx + num_ids, ok, c_x);
+    _mm512_mask_compressstoreu_pd(cy + num_ids, ok, c_y);
+    _mm512_mask_compressstoreu_epi32(ids + num_ids, ok, _mm512_castsi256_si512(id));
+    num_ids += __builtin_popcount(ok);
   }
   return num_ids;
 }
@@ -799,7 +798,8 @@ void CirclingFast::PairStage1(int a) {
     const int* overlap = overlap_.data() + overlap_begin_[a];
     const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
     num_pairs = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                       overlap_begin_[a], pairs, num_pairs)
+                                       overlap_begin_[a], pairs, num_pairs, cand_col_.data(),
+                                       cand_segs_.data())
                         : Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
                                     overlap_begin_[a], pairs, num_pairs);
     for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
@@ -953,29 +953,13 @@ void CirclingFast::FilterEq5() {
     const __m128 two_pmax = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m));
     const __m128 tol_m4 = _mm_set1_ps(tol_m);
     const __m128 zero = _mm_setzero_ps();
-    // Four (SSE) or sixteen (AVX-512) pairs at a time from the flat list (any
+    // Four pairs at a time from the flat list (any
     // rows); padding lanes use the all-NaN entries np and pass nothing.
     const int n = num_cand_;
     for (int l = 0; l < 15; ++l) {
       cand_pos_[n + l] = overlap_begin_[np];
       cand_row_[n + l] = np;
     }
-#if defined(SALIENT_CIRCLING_AVX)
-    if (avx512_) {
-      Eq5Constants k;
-      k.r_err = static_cast<float>(delta_num + o.p_max_m * delta_den);
-      k.min_den = static_cast<float>(10.0 * delta_den);
-      k.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
-      k.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
-      k.tol_d2 = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
-      k.two_pmin = static_cast<float>(2.0 * o.p_min_m);
-      k.two_pmax = static_cast<float>(2.0 * o.p_max_m);
-      k.tol_m = tol_m;
-      num_cand_ = FilterEq5Avx512(k, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(), n,
-                                  cand_pos_.data(), cand_row_.data(), seg_out);
-      return;
-    }
-#endif
     int kept = 0;
     for (int q0 = 0; q0 < n; q0 += 4) {
       int pos[4], row[4];
@@ -1085,9 +1069,17 @@ void CirclingFast::ExactPairs() {
   k.minb2 = o.min_baseline_m * o.min_baseline_m;
   k.p_min = o.p_min_m;
   k.p_max = o.p_max_m;
+  // ExactPairsAvx stores every lane's values at 4q + s, ExactLanesAvx512
+  // the passing ones in order.
+  const bool compressed = avx512_;
+  if (compressed) ex_lanes_.resize(lanes + 16);
   const int num_ids =
-      ExactPairsAvx(pair_d_.data(), cand_row_.data(), cand_pos_.data(), overlap_.data(), num_cand_,
-                    k, ex_radius_.data(), ex_cx_.data(), ex_cy_.data(), ex_ids_.data());
+      compressed ? ExactLanesAvx512(pair_d_.data(), cand_row_.data(), cand_col_.data(),
+                                    cand_segs_.data(), num_cand_, k, ex_lanes_.data(),
+                                    ex_radius_.data(), ex_cx_.data(), ex_cy_.data(), ex_ids_.data())
+                 : ExactPairsAvx(pair_d_.data(), cand_row_.data(), cand_pos_.data(),
+                                 overlap_.data(), num_cand_, k, ex_radius_.data(), ex_cx_.data(),
+                                 ex_cy_.data(), ex_ids_.data());
   // The circles in order (pairs, then segments), as ProcessPair appends
   // them.
   const size_t first = circle_cands_.size();
@@ -1095,10 +1087,11 @@ void CirclingFast::ExactPairs() {
   CircleCand* out = circle_cands_.data() + first;
   for (int t = 0; t < num_ids; ++t) {
     const int id = ex_ids_[t];
+    const int v = compressed ? t : id;
     const int q = id >> 2;
     const int a = cand_row_[q];
     const int pos = cand_pos_[q];
-    out[t] = {Vec2(ex_cx_[id], ex_cy_[id]), ex_radius_[id], a, overlap_[pos], id & 3, pos + 1,
+    out[t] = {Vec2(ex_cx_[v], ex_cy_[v]), ex_radius_[v], a, overlap_[pos], id & 3, pos + 1,
               overlap_begin_[a + 1]};
   }
 #endif
@@ -1159,7 +1152,7 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
 
 #if defined(SALIENT_CIRCLING_AVX)
 // TestThirdFootprints' squared (i) pass eight k at a time (the same double
-// operations lane by lane, so the same (circle, k) pass), kept pairs
+// operations lane by lane, no FMA, so the same (circle, k) pass), kept pairs
 // compress-stored in order. `overlap` is readable eight entries past each
 // list; k without bit k in row `second` of `adjacency` (words per row) are
 // masked off, and masked lanes are not loaded. Origins and ranges of k are
@@ -1200,12 +1193,13 @@ __attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx51
       const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, rk, rec, 8));
       const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, rk, rec + 1, 8));
       const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, rk, rec + 2, 8);
-      const __m512d dist2 = _mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vy, vy));
+      // Not contracted into FMA (Mul, Add): the scalar loop's roundings.
+      const __m512d dist2 = Add(Mul(vx, vx), Mul(vy, vy));
       const __m512d lo = _mm512_sub_pd(_mm512_add_pd(radius, zk), sig);
       const __m512d hi = _mm512_add_pd(_mm512_add_pd(radius, zk), sig);
-      const __mmask8 below_hi = _mm512_cmp_pd_mask(dist2, _mm512_mul_pd(hi, hi), _CMP_LT_OQ);
+      const __mmask8 below_hi = _mm512_cmp_pd_mask(dist2, Mul(hi, hi), _CMP_LT_OQ);
       const __mmask8 lo_pos = _mm512_cmp_pd_mask(lo, zero, _CMP_GT_OQ);
-      const __mmask8 above_lo = _mm512_cmp_pd_mask(dist2, _mm512_mul_pd(lo, lo), _CMP_GT_OQ);
+      const __mmask8 above_lo = _mm512_cmp_pd_mask(dist2, Mul(lo, lo), _CMP_GT_OQ);
       const __mmask8 pass = below_hi & static_cast<__mmask8>(~lo_pos | above_lo) & valid;
       _mm512_mask_compressstoreu_epi32(tri_k + n, pass, _mm512_castsi256_si512(k));
       _mm512_mask_compressstoreu_epi32(tri_circle + n, pass, circle);
@@ -1367,6 +1361,8 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   cand_pos_.resize(overlap_.size() + 16);
   cand_row_.resize(overlap_.size() + 16);
   cand_seg_.resize(overlap_.size() + 16);
+  cand_col_.resize(overlap_.size() + 16);
+  cand_segs_.resize(overlap_.size() + 16);
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;

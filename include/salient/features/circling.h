@@ -25,18 +25,21 @@
 //     the beam) by a box, and tests every pair's boxes for overlap in float
 //     (boxes rounded outwards; SSE, AVX or AVX-512 chosen at run time) into
 //     an upper-triangular bit matrix (np²/8 bytes) and its rows as lists;
-//  2. rejects most overlapping pairs with vectorised float forms of eq. (3)'s
-//     radius window on the φ1 segments (PairStage1) and of eq. (5)
-//     (FilterEq5), both with conservative margins, which also name the
-//     segments that may pass;
+//  2. rejects most overlapping pairs with a vectorised float form of eq.
+//     (3)'s radius window on the φ1 segments (PairStage1, conservative
+//     margins; with AVX-512 it also names the segments that may pass), and
+//     with SSE2 only a float form of eq. (5) (FilterEq5, likewise);
 //  3. repeats the exact double tests on the surviving pairs (i < j) in input
-//     order (ProcessPair; with AVX, ExactPairs instead of FilterEq5 +
-//     ProcessPair: the same double operations, one segment per lane), so
-//     circles come out in the reference order without sorting;
+//     order, so circles come out in the reference order without sorting:
+//     ProcessPair (SSE2, or beams of more than four segments), or
+//     ExactPairs with the same double operations per lane (no FMA
+//     contraction, IEEE division, so the same bits): AVX one pair's four
+//     segments per vector, AVX-512 eight of the (pair, segment) lanes named
+//     in step 2;
 //  4. takes third footprints k > j from the footprints overlapping both i
 //     and j (the centre lies in all three boxes: k follows j in i's list and
-//     has bit k in row j) and tests them for all
-//     circles in flat loops (TestThirdFootprints).
+//     has bit k in row j) and tests them for all circles in flat loops
+//     (TestThirdFootprints).
 #ifndef SALIENT_FEATURES_CIRCLING_H_
 #define SALIENT_FEATURES_CIRCLING_H_
 
@@ -125,8 +128,9 @@ class CirclingFast {
   // Only the segments s < 64 whose bit is set in `segments` are tried (a
   // superset of those with circles); segments ≥ 64 all.
   void ProcessPair(int a, int pos, uint64_t segments);
-  // ProcessPair for all candidate pairs with vectorised exact tests (AVX;
-  // beams of at most four segments), in place of FilterEq5 + ProcessPair.
+  // ProcessPair for all candidate pairs with vectorised exact tests (AVX or
+  // AVX-512; beams of at most four segments), in place of FilterEq5 +
+  // ProcessPair: appends the same circle_cands_ in the same order.
   void ExactPairs();
   // Third footprints of all circle_cands_ (h)–(j): fills the empty `out`
   // with the circles with support, in order.
@@ -169,6 +173,9 @@ class CirclingFast {
   // overlap_, a, and the segments that may pass.
   std::vector<int> cand_pos_, cand_row_;
   std::vector<uint64_t> cand_seg_;
+  // With AVX-512 also b and the segments s < 4 passing PairStage1's float
+  // window test (bit s).
+  std::vector<int> cand_col_, cand_segs_;
   int num_cand_ = 0;
   struct Stage1Constants {  // PairStage1's row-invariant float constants
     float two_pmin, two_pmax, minb2, reach0, tol_m, tol_rel, tol_abs, tol_d2;
@@ -205,6 +212,7 @@ class CirclingFast {
   std::vector<double> pair_d_;
   std::vector<double> ex_radius_, ex_cx_, ex_cy_;
   std::vector<int> ex_ids_;
+  std::vector<int> ex_lanes_;  // ExactLanesAvx512's (pair, segment) lanes
   double coord_tol_ = 0.0;     // error bound of pair_f_'s coordinate differences
   std::vector<Vec2> seg_rot_;  // Prepare's rotations (reused)
 };
