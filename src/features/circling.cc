@@ -206,76 +206,92 @@ __attribute__((target("avx512f"))) inline __m512 Rows4(const float* pair_f, int 
   return _mm512_insertf32x4(v, _mm_loadu_ps(pair_f + floats * index[12]), 3);
 }
 
-// Stage1Avx sixteen pairs at a time (the same tests lane by lane, with
-// FMA contractions that only make the float forms more accurate, far inside
-// the margins); passing positions compress-stored, with their footprints b
-// (cols) and the segments s < 4 whose window test passed (segs, bit s).
-__attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, const float* pair_f,
-                                                           int floats, const int* overlap,
-                                                           int num_overlap, int first_pos,
-                                                           int* pairs, int num_pairs, int* cols,
-                                                           int* segs) {
-  const __m512 ox = _mm512_set1_ps(r.ox), oy = _mm512_set1_ps(r.oy);
-  const __m512 zi = _mm512_set1_ps(r.zi), zzi = _mm512_set1_ps(r.zzi);
-  const __m512 inv_pmin = _mm512_set1_ps(r.inv_pmin), inv_pmax = _mm512_set1_ps(r.inv_pmax);
+// Stage1Avx for all rows (footprints a < np, row a's overlapping b being
+// overlap[overlap_begin[a], overlap_begin[a + 1])), sixteen pairs at a
+// time, for beams of at most four segments (directions from dir4, NaN
+// padding passes nothing): the same tests lane by lane, with FMA
+// contractions that only make the float forms more accurate, far inside the
+// margins. Writes the passing pairs ordered by (a, b): positions in overlap
+// (pairs), a (rows), b (cols) and the segments whose window test passed
+// (segs, bit s); returns their count. The outputs need room for 16 entries
+// past the count.
+__attribute__((target("avx512f,popcnt"))) int Stage1Avx512(
+    const Stage1Row& r, const float* pair_f, int floats, const float* dir4, const int* overlap,
+    const int* overlap_begin, int np, int* pairs, int* rows, int* cols, int* segs) {
   const __m512 two_pmin = _mm512_set1_ps(r.two_pmin), two_pmax = _mm512_set1_ps(r.two_pmax);
   const __m512 minb2 = _mm512_set1_ps(r.minb2), reach0 = _mm512_set1_ps(r.reach0);
   const __m512 tol_m = _mm512_set1_ps(r.tol_m), tol_abs = _mm512_set1_ps(r.tol_abs);
   const __m512 tol_rel = _mm512_set1_ps(r.tol_rel), tol_d2 = _mm512_set1_ps(r.tol_d2);
   const __m512 zero = _mm512_setzero_ps();
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  for (int q0 = 0; q0 < num_overlap; q0 += 16) {
-    // Past the row's end: masked off (the entries there are valid indices;
-    // `overlap` is readable 15 entries past the end).
-    const __mmask16 valid =
-        num_overlap - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (num_overlap - q0)) - 1);
-    const __m512 r0 = Rows4(pair_f, floats, overlap + q0);
-    const __m512 r1 = Rows4(pair_f, floats, overlap + q0 + 1);
-    const __m512 r2 = Rows4(pair_f, floats, overlap + q0 + 2);
-    const __m512 r3 = Rows4(pair_f, floats, overlap + q0 + 3);
-    const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
-    const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
-    const __m512 bx = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m512 by = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m512 zj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m512 zzj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m512 dx = _mm512_sub_ps(bx, ox);
-    const __m512 dy = _mm512_sub_ps(by, oy);
-    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
-    const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
-    const __m512 B = _mm512_sub_ps(zj, zi);
-    const __m512 tol_t = _mm512_add_ps(
-        _mm512_add_ps(tol_abs, _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
-        _mm512_mul_ps(tol_d2, d2));
-    const __m512 t_hi =
-        _mm512_add_ps(_mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
-    const __m512 t_lo = _mm512_sub_ps(
-        _mm512_max_ps(_mm512_sub_ps(zero, B),
-                      _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
-        tol_t);
-    __mmask16 any = 0;
-    __m512i seg = _mm512_setzero_si512();  // bit s: segment s < 4 may pass
-    for (int s = 0; s < r.num_segments; ++s) {
-      const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, _mm512_set1_ps(r.ux[s])),
-                                     _mm512_mul_ps(dy, _mm512_set1_ps(r.uy[s])));
-      const __mmask16 pass =
-          _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
-      any |= pass;
-      seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(s < 4 ? 1 << s : 0));
+  int num_pairs = 0;
+  for (int a = 0; a < np; ++a) {
+    const int first_pos = overlap_begin[a];
+    const int num_overlap = overlap_begin[a + 1] - first_pos;
+    if (num_overlap == 0) continue;
+    const float* fa = pair_f + static_cast<size_t>(floats) * a;
+    const float* ux = dir4 + 8 * static_cast<size_t>(a);
+    const float* uy = ux + 4;
+    const __m512 ox = _mm512_set1_ps(fa[0]), oy = _mm512_set1_ps(fa[1]);
+    const __m512 zi = _mm512_set1_ps(fa[2]), zzi = _mm512_set1_ps(fa[3]);
+    const __m512 inv_pmin = _mm512_set1_ps(fa[8]), inv_pmax = _mm512_set1_ps(fa[9]);
+    const __m512i row = _mm512_set1_epi32(a);
+    const int* row_list = overlap + first_pos;
+    for (int q0 = 0; q0 < num_overlap; q0 += 16) {
+      // Past the row's end: masked off (the entries there are valid indices;
+      // `overlap` is readable 15 entries past the end).
+      const __mmask16 valid =
+          num_overlap - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (num_overlap - q0)) - 1);
+      const __m512 r0 = Rows4(pair_f, floats, row_list + q0);
+      const __m512 r1 = Rows4(pair_f, floats, row_list + q0 + 1);
+      const __m512 r2 = Rows4(pair_f, floats, row_list + q0 + 2);
+      const __m512 r3 = Rows4(pair_f, floats, row_list + q0 + 3);
+      const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
+      const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
+      const __m512 bx = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m512 by = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m512 zj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m512 zzj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m512 dx = _mm512_sub_ps(bx, ox);
+      const __m512 dy = _mm512_sub_ps(by, oy);
+      const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+      const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
+      const __m512 B = _mm512_sub_ps(zj, zi);
+      const __m512 tol_t = _mm512_add_ps(
+          _mm512_add_ps(tol_abs,
+                        _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
+          _mm512_mul_ps(tol_d2, d2));
+      const __m512 t_hi = _mm512_add_ps(
+          _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+      const __m512 t_lo = _mm512_sub_ps(
+          _mm512_max_ps(_mm512_sub_ps(zero, B),
+                        _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
+          tol_t);
+      __mmask16 any = 0;
+      __m512i seg = _mm512_setzero_si512();  // bit s: segment s < 4 may pass
+      for (int s = 0; s < 4; ++s) {
+        const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, _mm512_set1_ps(ux[s])),
+                                       _mm512_mul_ps(dy, _mm512_set1_ps(uy[s])));
+        const __mmask16 pass =
+            _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+        any |= pass;
+        seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(1 << s));
+      }
+      // |B| − tol_m as max(B, −B) − tol_m (the same value).
+      const __m512 dz = _mm512_sub_ps(_mm512_max_ps(B, _mm512_sub_ps(zero, B)), tol_m);
+      const __mmask16 bad_dz = _mm512_cmp_ps_mask(dz, zero, _CMP_GT_OQ) &
+                               _mm512_cmp_ps_mask(_mm512_mul_ps(dz, dz), d2, _CMP_GT_OQ);
+      const __m512 reach = _mm512_add_ps(_mm512_add_ps(zi, zj), reach0);
+      const __mmask16 bad_d = _mm512_cmp_ps_mask(d2, minb2, _CMP_LT_OQ) |
+                              _mm512_cmp_ps_mask(d2, _mm512_mul_ps(reach, reach), _CMP_GT_OQ);
+      const __mmask16 ok = any & static_cast<__mmask16>(~(bad_dz | bad_d)) & valid;
+      _mm512_mask_compressstoreu_epi32(pairs + num_pairs, ok,
+                                       _mm512_add_epi32(_mm512_set1_epi32(first_pos + q0), lanes));
+      _mm512_mask_compressstoreu_epi32(cols + num_pairs, ok, _mm512_loadu_si512(row_list + q0));
+      _mm512_mask_compressstoreu_epi32(segs + num_pairs, ok, seg);
+      _mm512_storeu_si512(rows + num_pairs, row);
+      num_pairs += __builtin_popcount(ok);
     }
-    // |B| − tol_m as max(B, −B) − tol_m (the same value).
-    const __m512 dz = _mm512_sub_ps(_mm512_max_ps(B, _mm512_sub_ps(zero, B)), tol_m);
-    const __mmask16 bad_dz = _mm512_cmp_ps_mask(dz, zero, _CMP_GT_OQ) &
-                             _mm512_cmp_ps_mask(_mm512_mul_ps(dz, dz), d2, _CMP_GT_OQ);
-    const __m512 reach = _mm512_add_ps(_mm512_add_ps(zi, zj), reach0);
-    const __mmask16 bad_d = _mm512_cmp_ps_mask(d2, minb2, _CMP_LT_OQ) |
-                            _mm512_cmp_ps_mask(d2, _mm512_mul_ps(reach, reach), _CMP_GT_OQ);
-    const __mmask16 ok = any & static_cast<__mmask16>(~(bad_dz | bad_d)) & valid;
-    _mm512_mask_compressstoreu_epi32(pairs + num_pairs, ok,
-                                     _mm512_add_epi32(_mm512_set1_epi32(first_pos + q0), lanes));
-    _mm512_mask_compressstoreu_epi32(cols + num_pairs, ok, _mm512_loadu_si512(overlap + q0));
-    _mm512_mask_compressstoreu_epi32(segs + num_pairs, ok, seg);
-    num_pairs += __builtin_popcount(ok);
   }
   return num_pairs;
 }
@@ -797,11 +813,8 @@ void CirclingFast::PairStage1(int a) {
     r.num_segments = pa.num_segments;
     const int* overlap = overlap_.data() + overlap_begin_[a];
     const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
-    num_pairs = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                       overlap_begin_[a], pairs, num_pairs, cand_col_.data(),
-                                       cand_segs_.data())
-                        : Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                    overlap_begin_[a], pairs, num_pairs);
+    num_pairs = Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap, overlap_begin_[a],
+                          pairs, num_pairs);
     for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
     num_cand_ = num_pairs;
     return;
@@ -1368,7 +1381,24 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   CircleCloud out;
   num_cand_ = 0;
   SetStage1Constants();
-  for (int a = 0; a < np; ++a) PairStage1(a);
+#if defined(SALIENT_CIRCLING_AVX)
+  if (avx512_ && eq5_pretest_) {  // all rows at once
+    Stage1Row r = {};
+    const Stage1Constants& c = stage1_constants_;
+    r.two_pmin = c.two_pmin;
+    r.two_pmax = c.two_pmax;
+    r.minb2 = c.minb2;
+    r.reach0 = c.reach0;
+    r.tol_m = c.tol_m;
+    r.tol_rel = c.tol_rel;
+    r.tol_abs = c.tol_abs;
+    r.tol_d2 = c.tol_d2;
+    num_cand_ = Stage1Avx512(r, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(),
+                             overlap_begin_.data(), np, cand_pos_.data(), cand_row_.data(),
+                             cand_col_.data(), cand_segs_.data());
+  } else
+#endif
+    for (int a = 0; a < np; ++a) PairStage1(a);
   if (avx_ && eq5_pretest_) {
     ExactPairs();
   } else {

@@ -149,7 +149,9 @@ class CirclingFast {
   void SetStage1Constants();
   // Appends to the candidate pairs (cand_pos_, cand_row_) the footprints
   // b > a overlapping a that pass PairMayHaveCircle's tests in float
-  // (conservative), ascending.
+  // (conservative), ascending. (With AVX-512 and beams of at most four
+  // segments, Run does all rows in one Stage1Avx512 call instead, which
+  // also sets cand_col_ and cand_segs_.)
   void PairStage1(int a);
   // Keeps the candidate pairs of which some segment may pass eq. (5) (float,
   // conservative) and sets their cand_seg_.
