@@ -75,88 +75,118 @@ __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* m
   }
 }
 
-// Stage 1 of PairStage1 (see there) for one row, eight footprints at a
-// time: the same float operations as the SSE loop lane by lane, so the same
-// pairs pass.
+// The row-invariant float constants of PairStage1's tests (the values its
+// SSE loop computes).
 struct Stage1Row {
-  float ox, oy, zi, zzi;           // footprint a (pair_f_)
-  float inv_pmin, inv_pmax;        // 1 / (2 (z_a + p_min)), 1 / (2 (z_a + p_max))
   float two_pmin, two_pmax;        // 2 p_min, 2 p_max
   float minb2, reach0, tol_m;      // distance bounds
   float tol_abs, tol_rel, tol_d2;  // window tolerance
-  const float *ux, *uy;            // segment directions of a
-  int num_segments;
 };
 
-// Appends to pairs[num_pairs…] the positions first_pos + q of the passing
-// overlap[q], q < num_overlap; returns the new count.
+// Returns them (coord_tol: CirclingFast::coord_tol_).
+Stage1Row MakeStage1Row(const CirclingOptions& o, double coord_tol) {
+  const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
+  const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
+  const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
+  Stage1Row r;
+  r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
+  r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
+  r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
+                               std::max(0.0, o.min_baseline_m - tol_m));
+  r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
+  r.tol_m = tol_m;
+  r.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
+  r.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol) * (1.0 + inv_max) + 1e-6);
+  r.tol_d2 = static_cast<float>(2.0 * coord_tol * (1.0 + inv_max));
+  return r;
+}
+
+// Stage 1 of PairStage1 (see there) for all rows (footprints a < np, row
+// a's overlapping b being overlap[overlap_begin[a], overlap_begin[a + 1])),
+// eight footprints at a time, for beams of at most four segments
+// (directions from dir4, NaN padding passes nothing): the same float
+// operations as the SSE loop lane by lane, so the same pairs pass. Writes
+// the passing pairs ordered by (a, b), positions in overlap (pairs) and a
+// (rows); returns their count.
 __attribute__((target("avx"))) int Stage1Avx(const Stage1Row& r, const float* pair_f, int floats,
-                                             const int* overlap, int num_overlap, int first_pos,
-                                             int* pairs, int num_pairs) {
-  const __m256 ox = _mm256_set1_ps(r.ox), oy = _mm256_set1_ps(r.oy);
-  const __m256 zi = _mm256_set1_ps(r.zi), zzi = _mm256_set1_ps(r.zzi);
-  const __m256 inv_pmin = _mm256_set1_ps(r.inv_pmin), inv_pmax = _mm256_set1_ps(r.inv_pmax);
+                                             const float* dir4, const int* overlap,
+                                             const int* overlap_begin, int np, int* pairs,
+                                             int* rows) {
   const __m256 two_pmin = _mm256_set1_ps(r.two_pmin), two_pmax = _mm256_set1_ps(r.two_pmax);
   const __m256 minb2 = _mm256_set1_ps(r.minb2), reach0 = _mm256_set1_ps(r.reach0);
   const __m256 tol_m = _mm256_set1_ps(r.tol_m), tol_abs = _mm256_set1_ps(r.tol_abs);
   const __m256 tol_rel = _mm256_set1_ps(r.tol_rel), tol_d2 = _mm256_set1_ps(r.tol_d2);
   const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 zero = _mm256_setzero_ps();
-  for (int q0 = 0; q0 < num_overlap; q0 += 8) {
-    // Rows (x, y, z, z²) of lanes l and l + 4 in the two halves, transposed.
-    __m256 r0 =
-        _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0])),
-                             _mm_loadu_ps(pair_f + floats * overlap[q0 + 4]), 1);
-    __m256 r1 = _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 1])),
-        _mm_loadu_ps(pair_f + floats * overlap[q0 + 5]), 1);
-    __m256 r2 = _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 2])),
-        _mm_loadu_ps(pair_f + floats * overlap[q0 + 6]), 1);
-    __m256 r3 = _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 3])),
-        _mm_loadu_ps(pair_f + floats * overlap[q0 + 7]), 1);
-    const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
-    const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
-    const __m256 bx = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m256 by = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m256 zj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m256 zzj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m256 dx = _mm256_sub_ps(bx, ox);
-    const __m256 dy = _mm256_sub_ps(by, oy);
-    const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
-    const __m256 A = _mm256_add_ps(_mm256_sub_ps(zzi, zzj), d2);
-    const __m256 B = _mm256_sub_ps(zj, zi);
-    const __m256 tol_t = _mm256_add_ps(
-        _mm256_add_ps(tol_abs, _mm256_mul_ps(tol_rel, _mm256_add_ps(_mm256_add_ps(zzi, zzj), d2))),
-        _mm256_mul_ps(tol_d2, d2));
-    const __m256 t_hi =
-        _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmin, B)), inv_pmin), tol_t);
-    const __m256 t_lo = _mm256_sub_ps(
-        _mm256_max_ps(_mm256_sub_ps(zero, B),
-                      _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmax, B)), inv_pmax)),
-        tol_t);
-    __m256 any = zero;
-    for (int s = 0; s < r.num_segments; ++s) {
-      const __m256 t = _mm256_add_ps(_mm256_mul_ps(dx, _mm256_set1_ps(r.ux[s])),
-                                     _mm256_mul_ps(dy, _mm256_set1_ps(r.uy[s])));
-      any = _mm256_or_ps(any, _mm256_and_ps(_mm256_cmp_ps(t, t_lo, _CMP_GT_OQ),
-                                            _mm256_cmp_ps(t, t_hi, _CMP_LT_OQ)));
-    }
-    const __m256 dz = _mm256_sub_ps(_mm256_and_ps(B, abs_mask), tol_m);
-    const __m256 bad_dz = _mm256_and_ps(_mm256_cmp_ps(dz, zero, _CMP_GT_OQ),
-                                        _mm256_cmp_ps(_mm256_mul_ps(dz, dz), d2, _CMP_GT_OQ));
-    const __m256 reach = _mm256_add_ps(_mm256_add_ps(zi, zj), reach0);
-    const __m256 ok = _mm256_andnot_ps(
-        _mm256_or_ps(bad_dz,
-                     _mm256_or_ps(_mm256_cmp_ps(d2, minb2, _CMP_LT_OQ),
-                                  _mm256_cmp_ps(d2, _mm256_mul_ps(reach, reach), _CMP_GT_OQ))),
-        any);
-    const int valid = num_overlap - q0 >= 8 ? 255 : (1 << (num_overlap - q0)) - 1;
-    const int m = _mm256_movemask_ps(ok) & valid;
-    for (int l = 0; l < 8; ++l) {
-      pairs[num_pairs] = first_pos + q0 + l;
-      num_pairs += (m >> l) & 1;
+  int num_pairs = 0;
+  for (int a = 0; a < np; ++a) {
+    const int first_pos = overlap_begin[a];
+    const int num_overlap = overlap_begin[a + 1] - first_pos;
+    const int* row_list = overlap + first_pos;
+    const float* fa = pair_f + static_cast<size_t>(floats) * a;
+    const float* ux = dir4 + 8 * static_cast<size_t>(a);
+    const float* uy = ux + 4;
+    const __m256 ox = _mm256_set1_ps(fa[0]), oy = _mm256_set1_ps(fa[1]);
+    const __m256 zi = _mm256_set1_ps(fa[2]), zzi = _mm256_set1_ps(fa[3]);
+    const __m256 inv_pmin = _mm256_set1_ps(fa[8]), inv_pmax = _mm256_set1_ps(fa[9]);
+    for (int q0 = 0; q0 < num_overlap; q0 += 8) {
+      // Rows (x, y, z, z²) of lanes l and l + 4 in the two halves, transposed.
+      __m256 r0 =
+          _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0])),
+                               _mm_loadu_ps(pair_f + floats * row_list[q0 + 4]), 1);
+      __m256 r1 = _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0 + 1])),
+          _mm_loadu_ps(pair_f + floats * row_list[q0 + 5]), 1);
+      __m256 r2 = _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0 + 2])),
+          _mm_loadu_ps(pair_f + floats * row_list[q0 + 6]), 1);
+      __m256 r3 = _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0 + 3])),
+          _mm_loadu_ps(pair_f + floats * row_list[q0 + 7]), 1);
+      const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+      const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+      const __m256 bx = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m256 by = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m256 zj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m256 zzj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m256 dx = _mm256_sub_ps(bx, ox);
+      const __m256 dy = _mm256_sub_ps(by, oy);
+      const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+      const __m256 A = _mm256_add_ps(_mm256_sub_ps(zzi, zzj), d2);
+      const __m256 B = _mm256_sub_ps(zj, zi);
+      const __m256 tol_t = _mm256_add_ps(
+          _mm256_add_ps(tol_abs,
+                        _mm256_mul_ps(tol_rel, _mm256_add_ps(_mm256_add_ps(zzi, zzj), d2))),
+          _mm256_mul_ps(tol_d2, d2));
+      const __m256 t_hi = _mm256_add_ps(
+          _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+      const __m256 t_lo = _mm256_sub_ps(
+          _mm256_max_ps(_mm256_sub_ps(zero, B),
+                        _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmax, B)), inv_pmax)),
+          tol_t);
+      __m256 any = zero;
+      for (int s = 0; s < 4; ++s) {
+        const __m256 t = _mm256_add_ps(_mm256_mul_ps(dx, _mm256_set1_ps(ux[s])),
+                                       _mm256_mul_ps(dy, _mm256_set1_ps(uy[s])));
+        any = _mm256_or_ps(any, _mm256_and_ps(_mm256_cmp_ps(t, t_lo, _CMP_GT_OQ),
+                                              _mm256_cmp_ps(t, t_hi, _CMP_LT_OQ)));
+      }
+      const __m256 dz = _mm256_sub_ps(_mm256_and_ps(B, abs_mask), tol_m);
+      const __m256 bad_dz = _mm256_and_ps(_mm256_cmp_ps(dz, zero, _CMP_GT_OQ),
+                                          _mm256_cmp_ps(_mm256_mul_ps(dz, dz), d2, _CMP_GT_OQ));
+      const __m256 reach = _mm256_add_ps(_mm256_add_ps(zi, zj), reach0);
+      const __m256 ok = _mm256_andnot_ps(
+          _mm256_or_ps(bad_dz,
+                       _mm256_or_ps(_mm256_cmp_ps(d2, minb2, _CMP_LT_OQ),
+                                    _mm256_cmp_ps(d2, _mm256_mul_ps(reach, reach), _CMP_GT_OQ))),
+          any);
+      const int valid = num_overlap - q0 >= 8 ? 255 : (1 << (num_overlap - q0)) - 1;
+      const int m = _mm256_movemask_ps(ok) & valid;
+      for (int l = 0; l < 8; ++l) {
+        pairs[num_pairs] = first_pos + q0 + l;
+        rows[num_pairs] = a;
+        num_pairs += (m >> l) & 1;
+      }
     }
   }
   return num_pairs;
@@ -763,63 +793,10 @@ void CirclingFast::FillBoxRow(int a) {
 #endif
 }
 
-void CirclingFast::SetStage1Constants() {
-#if defined(SALIENT_CIRCLING_AVX)
-  // The same values as PairStage1's SSE path computes per row.
-  const CirclingOptions& o = options_;
-  const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
-  const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
-  const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
-  Stage1Constants& r = stage1_constants_;
-  r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
-  r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
-  r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
-                               std::max(0.0, o.min_baseline_m - tol_m));
-  r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
-  r.tol_m = tol_m;
-  r.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
-  r.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
-  r.tol_d2 = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
-#endif
-}
-
 void CirclingFast::PairStage1(int a) {
   int* pairs = cand_pos_.data();  // sized by Run; no calls in the loops
   const int first_pair = num_cand_;
   int num_pairs = num_cand_;
-#if defined(SALIENT_CIRCLING_AVX)
-  if (avx_) {
-    // The row-invariant constants are in stage1_constants_.
-    const Stage1Constants& c = stage1_constants_;
-    Stage1Row r;
-    r.two_pmin = c.two_pmin;
-    r.two_pmax = c.two_pmax;
-    r.minb2 = c.minb2;
-    r.reach0 = c.reach0;
-    r.tol_m = c.tol_m;
-    r.tol_rel = c.tol_rel;
-    r.tol_abs = c.tol_abs;
-    r.tol_d2 = c.tol_d2;
-    const Prepared& pa = prepared_[a];
-    const float* fa = &pair_f_[kPairFloats * static_cast<size_t>(a)];
-    r.ox = fa[0];
-    r.oy = fa[1];
-    r.zi = fa[2];
-    r.zzi = fa[3];
-    r.inv_pmin = fa[8];
-    r.inv_pmax = fa[9];
-    r.ux = dir_x_.data() + pa.dir_begin;
-    r.uy = dir_y_.data() + pa.dir_begin;
-    r.num_segments = pa.num_segments;
-    const int* overlap = overlap_.data() + overlap_begin_[a];
-    const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
-    num_pairs = Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap, overlap_begin_[a],
-                          pairs, num_pairs);
-    for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
-    num_cand_ = num_pairs;
-    return;
-  }
-#endif
 #if defined(__SSE2__)
   // The overlapping footprints b > a of row a (a few percent of the row):
   // overlap_[overlap_begin_[a], overlap_begin_[a + 1]), ascending; the flat
@@ -1380,22 +1357,14 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
   num_cand_ = 0;
-  SetStage1Constants();
 #if defined(SALIENT_CIRCLING_AVX)
-  if (avx512_ && eq5_pretest_) {  // all rows at once
-    Stage1Row r = {};
-    const Stage1Constants& c = stage1_constants_;
-    r.two_pmin = c.two_pmin;
-    r.two_pmax = c.two_pmax;
-    r.minb2 = c.minb2;
-    r.reach0 = c.reach0;
-    r.tol_m = c.tol_m;
-    r.tol_rel = c.tol_rel;
-    r.tol_abs = c.tol_abs;
-    r.tol_d2 = c.tol_d2;
-    num_cand_ = Stage1Avx512(r, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(),
-                             overlap_begin_.data(), np, cand_pos_.data(), cand_row_.data(),
-                             cand_col_.data(), cand_segs_.data());
+  if (avx_ && eq5_pretest_) {  // all rows at once
+    const Stage1Row r = MakeStage1Row(options_, coord_tol_);
+    num_cand_ = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, dir4_.data(),
+                                       overlap_.data(), overlap_begin_.data(), np, cand_pos_.data(),
+                                       cand_row_.data(), cand_col_.data(), cand_segs_.data())
+                        : Stage1Avx(r, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(),
+                                    overlap_begin_.data(), np, cand_pos_.data(), cand_row_.data());
   } else
 #endif
     for (int a = 0; a < np; ++a) PairStage1(a);

@@ -145,13 +145,11 @@ class CirclingFast {
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
   void FillBoxRow(int a);
-  // Sets stage1_constants_ (after Prepare).
-  void SetStage1Constants();
   // Appends to the candidate pairs (cand_pos_, cand_row_) the footprints
   // b > a overlapping a that pass PairMayHaveCircle's tests in float
-  // (conservative), ascending. (With AVX-512 and beams of at most four
-  // segments, Run does all rows in one Stage1Avx512 call instead, which
-  // also sets cand_col_ and cand_segs_.)
+  // (conservative), ascending. (With AVX or AVX-512 and beams of at most
+  // four segments, Run does all rows in one Stage1Avx or Stage1Avx512 call
+  // instead; the latter also sets cand_col_ and cand_segs_.)
   void PairStage1(int a);
   // Keeps the candidate pairs of which some segment may pass eq. (5) (float,
   // conservative) and sets their cand_seg_.
@@ -179,10 +177,6 @@ class CirclingFast {
   // window test (bit s).
   std::vector<int> cand_col_, cand_segs_;
   int num_cand_ = 0;
-  struct Stage1Constants {  // PairStage1's row-invariant float constants
-    float two_pmin, two_pmax, minb2, reach0, tol_m, tol_rel, tol_abs, tol_d2;
-  };
-  Stage1Constants stage1_constants_ = {};
   // Four segment directions (x, then y) per footprint, NaN-padded.
   std::vector<float> dir4_;
   bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
