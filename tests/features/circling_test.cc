@@ -86,15 +86,15 @@ TEST(CirclingTest, ThirdFootprintMustBeTangentAndSeeTheCentre) {
 // every instruction-set path the CPU offers (SSE2, AVX, AVX-512).
 class CirclingSimdTest : public ::testing::TestWithParam<CirclingSimd> {};
 
-TEST_P(CirclingSimdTest, FastEqualsReferenceOnRandomWindows) {
+// Checks CirclingFast (capped at `simd`) against the reference on
+// `num_windows` random windows; returns false when the CPU lacks `simd`.
+bool CheckRandomWindows(const CirclingOptions& o, CirclingSimd simd, int num_windows,
+                        int* total_circles, int* windows_with_circles) {
   const SonarRing ring = SonarRing::Pioneer3DX();
-  CirclingOptions o;
-  CirclingFast fast(o, GetParam());
-  if (fast.simd() != GetParam()) GTEST_SKIP() << "this CPU lacks the instruction set";
+  CirclingFast fast(o, simd);
+  if (fast.simd() != simd) return false;
   Rng rng(2026);
-  int total_circles = 0, windows_with_circles = 0;
-  constexpr int kWindows = 220;
-  for (int w = 0; w < kWindows; ++w) {
+  for (int w = 0; w < num_windows; ++w) {
     synth::World world;
     const Vec2 start(rng.Uniform(-1, 1), rng.Uniform(-1, 1));
     const double heading = rng.Uniform(-kPi, kPi);
@@ -123,23 +123,49 @@ TEST_P(CirclingSimdTest, FastEqualsReferenceOnRandomWindows) {
     }
     const CircleCloud ref = CirclingReference(fp, o);
     const CircleCloud got = fast.Run(fp);
-    ASSERT_EQ(ref.circles.size(), got.circles.size()) << "window " << w;
-    ASSERT_EQ(ref.confirmers, got.confirmers) << "window " << w;
+    EXPECT_EQ(ref.circles.size(), got.circles.size()) << "window " << w;
+    EXPECT_EQ(ref.confirmers, got.confirmers) << "window " << w;
+    if (ref.circles.size() != got.circles.size()) continue;
     for (size_t c = 0; c < ref.circles.size(); ++c) {
       const CircleHypothesis& a = ref.circles[c];
       const CircleHypothesis& b = got.circles[c];
-      ASSERT_EQ(a.first, b.first);
-      ASSERT_EQ(a.second, b.second);
-      ASSERT_EQ(a.segment, b.segment);
-      ASSERT_EQ(a.support, b.support);
-      ASSERT_EQ(a.confirm_begin, b.confirm_begin);
-      ASSERT_NEAR(a.radius_m, b.radius_m, 1e-9);
-      ASSERT_NEAR((a.center - b.center).norm(), 0.0, 1e-9);
+      EXPECT_EQ(a.first, b.first);
+      EXPECT_EQ(a.second, b.second);
+      EXPECT_EQ(a.segment, b.segment);
+      EXPECT_EQ(a.support, b.support);
+      EXPECT_EQ(a.confirm_begin, b.confirm_begin);
+      EXPECT_NEAR(a.radius_m, b.radius_m, 1e-9);
+      EXPECT_NEAR((a.center - b.center).norm(), 0.0, 1e-9);
     }
-    total_circles += static_cast<int>(ref.circles.size());
-    windows_with_circles += ref.circles.empty() ? 0 : 1;
+    *total_circles += static_cast<int>(ref.circles.size());
+    *windows_with_circles += ref.circles.empty() ? 0 : 1;
+  }
+  return true;
+}
+
+TEST_P(CirclingSimdTest, FastEqualsReferenceOnRandomWindows) {
+  constexpr int kWindows = 220;
+  int total_circles = 0, windows_with_circles = 0;
+  if (!CheckRandomWindows(CirclingOptions{}, GetParam(), kWindows, &total_circles,
+                          &windows_with_circles)) {
+    GTEST_SKIP() << "this CPU lacks the instruction set";
   }
   // The comparison must not be vacuous.
+  EXPECT_GT(windows_with_circles, kWindows / 2);
+  EXPECT_GT(total_circles, 5 * kWindows);
+}
+
+// δ = 7°: five φ1 segments per 30° beam, where the vectorised paths for at
+// most four segments give way to the general loops.
+TEST_P(CirclingSimdTest, FastEqualsReferenceWithFiveSegments) {
+  CirclingOptions o;
+  o.delta_rad = DegToRad(7);
+  ASSERT_EQ(NumSegments(SonarRing::Pioneer3DX().beam_width_rad, o.delta_rad), 5);
+  constexpr int kWindows = 60;
+  int total_circles = 0, windows_with_circles = 0;
+  if (!CheckRandomWindows(o, GetParam(), kWindows, &total_circles, &windows_with_circles)) {
+    GTEST_SKIP() << "this CPU lacks the instruction set";
+  }
   EXPECT_GT(windows_with_circles, kWindows / 2);
   EXPECT_GT(total_circles, 5 * kWindows);
 }
