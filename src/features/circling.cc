@@ -39,6 +39,8 @@ constexpr double kBeamPretestRad = 1e-3;
 // rounding (≤ 2^-24 |x|): the float boxes contain the double ones.
 // Floats per footprint in CirclingFast's pair_f_.
 constexpr int kPairFloats = 12;
+// Doubles per footprint in CirclingFast's pair_d_.
+constexpr int kPairDoubles = 16;
 
 float FloatDown(double x) { return static_cast<float>(x - (1e-6 + 1e-6 * std::abs(x))); }
 float FloatUp(double x) { return static_cast<float>(x + (1e-6 + 1e-6 * std::abs(x))); }
@@ -73,88 +75,118 @@ __attribute__((target("avx"))) void BoxRowAvx(const float* min_x, const float* m
   }
 }
 
-// Stage 1 of PairStage1 (see there) for one row, eight footprints at a
-// time: the same float operations as the SSE loop lane by lane, so the same
-// pairs pass.
+// The row-invariant float constants of PairStage1's tests (the values its
+// SSE loop computes).
 struct Stage1Row {
-  float ox, oy, zi, zzi;           // footprint a (pair_f_)
-  float inv_pmin, inv_pmax;        // 1 / (2 (z_a + p_min)), 1 / (2 (z_a + p_max))
   float two_pmin, two_pmax;        // 2 p_min, 2 p_max
   float minb2, reach0, tol_m;      // distance bounds
   float tol_abs, tol_rel, tol_d2;  // window tolerance
-  const float *ux, *uy;            // segment directions of a
-  int num_segments;
 };
 
-// Appends to pairs[num_pairs…] the positions first_pos + q of the passing
-// overlap[q], q < num_overlap; returns the new count.
+// Returns them (coord_tol: CirclingFast::coord_tol_).
+Stage1Row MakeStage1Row(const CirclingOptions& o, double coord_tol) {
+  const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
+  const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
+  const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
+  Stage1Row r;
+  r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
+  r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
+  r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
+                               std::max(0.0, o.min_baseline_m - tol_m));
+  r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
+  r.tol_m = tol_m;
+  r.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
+  r.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol) * (1.0 + inv_max) + 1e-6);
+  r.tol_d2 = static_cast<float>(2.0 * coord_tol * (1.0 + inv_max));
+  return r;
+}
+
+// Stage 1 of PairStage1 (see there) for all rows (footprints a < np, row
+// a's overlapping b being overlap[overlap_begin[a], overlap_begin[a + 1])),
+// eight footprints at a time, for beams of at most four segments
+// (directions from dir4, NaN padding passes nothing): the same float
+// operations as the SSE loop lane by lane, so the same pairs pass. Writes
+// the passing pairs ordered by (a, b), positions in overlap (pairs) and a
+// (rows); returns their count.
 __attribute__((target("avx"))) int Stage1Avx(const Stage1Row& r, const float* pair_f, int floats,
-                                             const int* overlap, int num_overlap, int first_pos,
-                                             int* pairs, int num_pairs) {
-  const __m256 ox = _mm256_set1_ps(r.ox), oy = _mm256_set1_ps(r.oy);
-  const __m256 zi = _mm256_set1_ps(r.zi), zzi = _mm256_set1_ps(r.zzi);
-  const __m256 inv_pmin = _mm256_set1_ps(r.inv_pmin), inv_pmax = _mm256_set1_ps(r.inv_pmax);
+                                             const float* dir4, const int* overlap,
+                                             const int* overlap_begin, int np, int* pairs,
+                                             int* rows) {
   const __m256 two_pmin = _mm256_set1_ps(r.two_pmin), two_pmax = _mm256_set1_ps(r.two_pmax);
   const __m256 minb2 = _mm256_set1_ps(r.minb2), reach0 = _mm256_set1_ps(r.reach0);
   const __m256 tol_m = _mm256_set1_ps(r.tol_m), tol_abs = _mm256_set1_ps(r.tol_abs);
   const __m256 tol_rel = _mm256_set1_ps(r.tol_rel), tol_d2 = _mm256_set1_ps(r.tol_d2);
   const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 zero = _mm256_setzero_ps();
-  for (int q0 = 0; q0 < num_overlap; q0 += 8) {
-    // Rows (x, y, z, z²) of lanes l and l + 4 in the two halves, transposed.
-    __m256 r0 =
-        _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0])),
-                             _mm_loadu_ps(pair_f + floats * overlap[q0 + 4]), 1);
-    __m256 r1 = _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 1])),
-        _mm_loadu_ps(pair_f + floats * overlap[q0 + 5]), 1);
-    __m256 r2 = _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 2])),
-        _mm_loadu_ps(pair_f + floats * overlap[q0 + 6]), 1);
-    __m256 r3 = _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * overlap[q0 + 3])),
-        _mm_loadu_ps(pair_f + floats * overlap[q0 + 7]), 1);
-    const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
-    const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
-    const __m256 bx = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m256 by = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m256 zj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m256 zzj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m256 dx = _mm256_sub_ps(bx, ox);
-    const __m256 dy = _mm256_sub_ps(by, oy);
-    const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
-    const __m256 A = _mm256_add_ps(_mm256_sub_ps(zzi, zzj), d2);
-    const __m256 B = _mm256_sub_ps(zj, zi);
-    const __m256 tol_t = _mm256_add_ps(
-        _mm256_add_ps(tol_abs, _mm256_mul_ps(tol_rel, _mm256_add_ps(_mm256_add_ps(zzi, zzj), d2))),
-        _mm256_mul_ps(tol_d2, d2));
-    const __m256 t_hi =
-        _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmin, B)), inv_pmin), tol_t);
-    const __m256 t_lo = _mm256_sub_ps(
-        _mm256_max_ps(_mm256_sub_ps(zero, B),
-                      _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmax, B)), inv_pmax)),
-        tol_t);
-    __m256 any = zero;
-    for (int s = 0; s < r.num_segments; ++s) {
-      const __m256 t = _mm256_add_ps(_mm256_mul_ps(dx, _mm256_set1_ps(r.ux[s])),
-                                     _mm256_mul_ps(dy, _mm256_set1_ps(r.uy[s])));
-      any = _mm256_or_ps(any, _mm256_and_ps(_mm256_cmp_ps(t, t_lo, _CMP_GT_OQ),
-                                            _mm256_cmp_ps(t, t_hi, _CMP_LT_OQ)));
-    }
-    const __m256 dz = _mm256_sub_ps(_mm256_and_ps(B, abs_mask), tol_m);
-    const __m256 bad_dz = _mm256_and_ps(_mm256_cmp_ps(dz, zero, _CMP_GT_OQ),
-                                        _mm256_cmp_ps(_mm256_mul_ps(dz, dz), d2, _CMP_GT_OQ));
-    const __m256 reach = _mm256_add_ps(_mm256_add_ps(zi, zj), reach0);
-    const __m256 ok = _mm256_andnot_ps(
-        _mm256_or_ps(bad_dz,
-                     _mm256_or_ps(_mm256_cmp_ps(d2, minb2, _CMP_LT_OQ),
-                                  _mm256_cmp_ps(d2, _mm256_mul_ps(reach, reach), _CMP_GT_OQ))),
-        any);
-    const int valid = num_overlap - q0 >= 8 ? 255 : (1 << (num_overlap - q0)) - 1;
-    const int m = _mm256_movemask_ps(ok) & valid;
-    for (int l = 0; l < 8; ++l) {
-      pairs[num_pairs] = first_pos + q0 + l;
-      num_pairs += (m >> l) & 1;
+  int num_pairs = 0;
+  for (int a = 0; a < np; ++a) {
+    const int first_pos = overlap_begin[a];
+    const int num_overlap = overlap_begin[a + 1] - first_pos;
+    const int* row_list = overlap + first_pos;
+    const float* fa = pair_f + static_cast<size_t>(floats) * a;
+    const float* ux = dir4 + 8 * static_cast<size_t>(a);
+    const float* uy = ux + 4;
+    const __m256 ox = _mm256_set1_ps(fa[0]), oy = _mm256_set1_ps(fa[1]);
+    const __m256 zi = _mm256_set1_ps(fa[2]), zzi = _mm256_set1_ps(fa[3]);
+    const __m256 inv_pmin = _mm256_set1_ps(fa[8]), inv_pmax = _mm256_set1_ps(fa[9]);
+    for (int q0 = 0; q0 < num_overlap; q0 += 8) {
+      // Rows (x, y, z, z²) of lanes l and l + 4 in the two halves, transposed.
+      __m256 r0 =
+          _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0])),
+                               _mm_loadu_ps(pair_f + floats * row_list[q0 + 4]), 1);
+      __m256 r1 = _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0 + 1])),
+          _mm_loadu_ps(pair_f + floats * row_list[q0 + 5]), 1);
+      __m256 r2 = _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0 + 2])),
+          _mm_loadu_ps(pair_f + floats * row_list[q0 + 6]), 1);
+      __m256 r3 = _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_loadu_ps(pair_f + floats * row_list[q0 + 3])),
+          _mm_loadu_ps(pair_f + floats * row_list[q0 + 7]), 1);
+      const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+      const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+      const __m256 bx = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m256 by = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m256 zj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m256 zzj = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m256 dx = _mm256_sub_ps(bx, ox);
+      const __m256 dy = _mm256_sub_ps(by, oy);
+      const __m256 d2 = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy));
+      const __m256 A = _mm256_add_ps(_mm256_sub_ps(zzi, zzj), d2);
+      const __m256 B = _mm256_sub_ps(zj, zi);
+      const __m256 tol_t = _mm256_add_ps(
+          _mm256_add_ps(tol_abs,
+                        _mm256_mul_ps(tol_rel, _mm256_add_ps(_mm256_add_ps(zzi, zzj), d2))),
+          _mm256_mul_ps(tol_d2, d2));
+      const __m256 t_hi = _mm256_add_ps(
+          _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+      const __m256 t_lo = _mm256_sub_ps(
+          _mm256_max_ps(_mm256_sub_ps(zero, B),
+                        _mm256_mul_ps(_mm256_sub_ps(A, _mm256_mul_ps(two_pmax, B)), inv_pmax)),
+          tol_t);
+      __m256 any = zero;
+      for (int s = 0; s < 4; ++s) {
+        const __m256 t = _mm256_add_ps(_mm256_mul_ps(dx, _mm256_set1_ps(ux[s])),
+                                       _mm256_mul_ps(dy, _mm256_set1_ps(uy[s])));
+        any = _mm256_or_ps(any, _mm256_and_ps(_mm256_cmp_ps(t, t_lo, _CMP_GT_OQ),
+                                              _mm256_cmp_ps(t, t_hi, _CMP_LT_OQ)));
+      }
+      const __m256 dz = _mm256_sub_ps(_mm256_and_ps(B, abs_mask), tol_m);
+      const __m256 bad_dz = _mm256_and_ps(_mm256_cmp_ps(dz, zero, _CMP_GT_OQ),
+                                          _mm256_cmp_ps(_mm256_mul_ps(dz, dz), d2, _CMP_GT_OQ));
+      const __m256 reach = _mm256_add_ps(_mm256_add_ps(zi, zj), reach0);
+      const __m256 ok = _mm256_andnot_ps(
+          _mm256_or_ps(bad_dz,
+                       _mm256_or_ps(_mm256_cmp_ps(d2, minb2, _CMP_LT_OQ),
+                                    _mm256_cmp_ps(d2, _mm256_mul_ps(reach, reach), _CMP_GT_OQ))),
+          any);
+      const int valid = num_overlap - q0 >= 8 ? 255 : (1 << (num_overlap - q0)) - 1;
+      const int m = _mm256_movemask_ps(ok) & valid;
+      for (int l = 0; l < 8; ++l) {
+        pairs[num_pairs] = first_pos + q0 + l;
+        rows[num_pairs] = a;
+        num_pairs += (m >> l) & 1;
+      }
     }
   }
   return num_pairs;
@@ -204,182 +236,281 @@ __attribute__((target("avx512f"))) inline __m512 Rows4(const float* pair_f, int 
   return _mm512_insertf32x4(v, _mm_loadu_ps(pair_f + floats * index[12]), 3);
 }
 
-// Stage1Avx sixteen pairs at a time (the same float operations lane by
-// lane, so the same pairs pass); passing positions compress-stored.
-__attribute__((target("avx512f,popcnt"))) int Stage1Avx512(const Stage1Row& r, const float* pair_f,
-                                                           int floats, const int* overlap,
-                                                           int num_overlap, int first_pos,
-                                                           int* pairs, int num_pairs) {
-  const __m512 ox = _mm512_set1_ps(r.ox), oy = _mm512_set1_ps(r.oy);
-  const __m512 zi = _mm512_set1_ps(r.zi), zzi = _mm512_set1_ps(r.zzi);
-  const __m512 inv_pmin = _mm512_set1_ps(r.inv_pmin), inv_pmax = _mm512_set1_ps(r.inv_pmax);
+// Stage1Avx for all rows (footprints a < np, row a's overlapping b being
+// overlap[overlap_begin[a], overlap_begin[a + 1])), sixteen pairs at a
+// time, for beams of at most four segments (directions from dir4, NaN
+// padding passes nothing): the same tests lane by lane, with FMA
+// contractions that only make the float forms more accurate, far inside the
+// margins. Writes the passing pairs ordered by (a, b): positions in overlap
+// (pairs), a (rows), b (cols) and the segments whose window test passed
+// (segs, bit s); returns their count. The outputs need room for 16 entries
+// past the count.
+__attribute__((target("avx512f,popcnt"))) int Stage1Avx512(
+    const Stage1Row& r, const float* pair_f, int floats, const float* dir4, const int* overlap,
+    const int* overlap_begin, int np, int* pairs, int* rows, int* cols, int* segs) {
   const __m512 two_pmin = _mm512_set1_ps(r.two_pmin), two_pmax = _mm512_set1_ps(r.two_pmax);
   const __m512 minb2 = _mm512_set1_ps(r.minb2), reach0 = _mm512_set1_ps(r.reach0);
   const __m512 tol_m = _mm512_set1_ps(r.tol_m), tol_abs = _mm512_set1_ps(r.tol_abs);
   const __m512 tol_rel = _mm512_set1_ps(r.tol_rel), tol_d2 = _mm512_set1_ps(r.tol_d2);
   const __m512 zero = _mm512_setzero_ps();
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  for (int q0 = 0; q0 < num_overlap; q0 += 16) {
-    // Past the row's end: masked off (the entries there are valid indices;
-    // `overlap` is readable 15 entries past the end).
-    const __mmask16 valid =
-        num_overlap - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (num_overlap - q0)) - 1);
-    const __m512 r0 = Rows4(pair_f, floats, overlap + q0);
-    const __m512 r1 = Rows4(pair_f, floats, overlap + q0 + 1);
-    const __m512 r2 = Rows4(pair_f, floats, overlap + q0 + 2);
-    const __m512 r3 = Rows4(pair_f, floats, overlap + q0 + 3);
-    const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
-    const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
-    const __m512 bx = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m512 by = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m512 zj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-    const __m512 zzj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
-    const __m512 dx = _mm512_sub_ps(bx, ox);
-    const __m512 dy = _mm512_sub_ps(by, oy);
-    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
-    const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
-    const __m512 B = _mm512_sub_ps(zj, zi);
-    const __m512 tol_t = _mm512_add_ps(
-        _mm512_add_ps(tol_abs, _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
-        _mm512_mul_ps(tol_d2, d2));
-    const __m512 t_hi =
-        _mm512_add_ps(_mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
-    const __m512 t_lo = _mm512_sub_ps(
-        _mm512_max_ps(_mm512_sub_ps(zero, B),
-                      _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
-        tol_t);
-    __mmask16 any = 0;
-    for (int s = 0; s < r.num_segments; ++s) {
-      const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, _mm512_set1_ps(r.ux[s])),
-                                     _mm512_mul_ps(dy, _mm512_set1_ps(r.uy[s])));
-      any |= _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+  int num_pairs = 0;
+  for (int a = 0; a < np; ++a) {
+    const int first_pos = overlap_begin[a];
+    const int num_overlap = overlap_begin[a + 1] - first_pos;
+    if (num_overlap == 0) continue;
+    const float* fa = pair_f + static_cast<size_t>(floats) * a;
+    const float* ux = dir4 + 8 * static_cast<size_t>(a);
+    const float* uy = ux + 4;
+    const __m512 ox = _mm512_set1_ps(fa[0]), oy = _mm512_set1_ps(fa[1]);
+    const __m512 zi = _mm512_set1_ps(fa[2]), zzi = _mm512_set1_ps(fa[3]);
+    const __m512 inv_pmin = _mm512_set1_ps(fa[8]), inv_pmax = _mm512_set1_ps(fa[9]);
+    const __m512i row = _mm512_set1_epi32(a);
+    const int* row_list = overlap + first_pos;
+    for (int q0 = 0; q0 < num_overlap; q0 += 16) {
+      // Past the row's end: masked off (the entries there are valid indices;
+      // `overlap` is readable 15 entries past the end).
+      const __mmask16 valid =
+          num_overlap - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (num_overlap - q0)) - 1);
+      const __m512 r0 = Rows4(pair_f, floats, row_list + q0);
+      const __m512 r1 = Rows4(pair_f, floats, row_list + q0 + 1);
+      const __m512 r2 = Rows4(pair_f, floats, row_list + q0 + 2);
+      const __m512 r3 = Rows4(pair_f, floats, row_list + q0 + 3);
+      const __m512 t0 = _mm512_unpacklo_ps(r0, r1), t1 = _mm512_unpackhi_ps(r0, r1);
+      const __m512 t2 = _mm512_unpacklo_ps(r2, r3), t3 = _mm512_unpackhi_ps(r2, r3);
+      const __m512 bx = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m512 by = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m512 zj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+      const __m512 zzj = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+      const __m512 dx = _mm512_sub_ps(bx, ox);
+      const __m512 dy = _mm512_sub_ps(by, oy);
+      const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+      const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
+      const __m512 B = _mm512_sub_ps(zj, zi);
+      const __m512 tol_t = _mm512_add_ps(
+          _mm512_add_ps(tol_abs,
+                        _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
+          _mm512_mul_ps(tol_d2, d2));
+      const __m512 t_hi = _mm512_add_ps(
+          _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
+      const __m512 t_lo = _mm512_sub_ps(
+          _mm512_max_ps(_mm512_sub_ps(zero, B),
+                        _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
+          tol_t);
+      __mmask16 any = 0;
+      __m512i seg = _mm512_setzero_si512();  // bit s: segment s < 4 may pass
+      for (int s = 0; s < 4; ++s) {
+        const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, _mm512_set1_ps(ux[s])),
+                                       _mm512_mul_ps(dy, _mm512_set1_ps(uy[s])));
+        const __mmask16 pass =
+            _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
+        any |= pass;
+        seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(1 << s));
+      }
+      // |B| − tol_m as max(B, −B) − tol_m (the same value).
+      const __m512 dz = _mm512_sub_ps(_mm512_max_ps(B, _mm512_sub_ps(zero, B)), tol_m);
+      const __mmask16 bad_dz = _mm512_cmp_ps_mask(dz, zero, _CMP_GT_OQ) &
+                               _mm512_cmp_ps_mask(_mm512_mul_ps(dz, dz), d2, _CMP_GT_OQ);
+      const __m512 reach = _mm512_add_ps(_mm512_add_ps(zi, zj), reach0);
+      const __mmask16 bad_d = _mm512_cmp_ps_mask(d2, minb2, _CMP_LT_OQ) |
+                              _mm512_cmp_ps_mask(d2, _mm512_mul_ps(reach, reach), _CMP_GT_OQ);
+      const __mmask16 ok = any & static_cast<__mmask16>(~(bad_dz | bad_d)) & valid;
+      _mm512_mask_compressstoreu_epi32(pairs + num_pairs, ok,
+                                       _mm512_add_epi32(_mm512_set1_epi32(first_pos + q0), lanes));
+      _mm512_mask_compressstoreu_epi32(cols + num_pairs, ok, _mm512_loadu_si512(row_list + q0));
+      _mm512_mask_compressstoreu_epi32(segs + num_pairs, ok, seg);
+      _mm512_storeu_si512(rows + num_pairs, row);
+      num_pairs += __builtin_popcount(ok);
     }
-    // |B| − tol_m as max(B, −B) − tol_m (the same value).
-    const __m512 dz = _mm512_sub_ps(_mm512_max_ps(B, _mm512_sub_ps(zero, B)), tol_m);
-    const __mmask16 bad_dz = _mm512_cmp_ps_mask(dz, zero, _CMP_GT_OQ) &
-                             _mm512_cmp_ps_mask(_mm512_mul_ps(dz, dz), d2, _CMP_GT_OQ);
-    const __m512 reach = _mm512_add_ps(_mm512_add_ps(zi, zj), reach0);
-    const __mmask16 bad_d = _mm512_cmp_ps_mask(d2, minb2, _CMP_LT_OQ) |
-                            _mm512_cmp_ps_mask(d2, _mm512_mul_ps(reach, reach), _CMP_GT_OQ);
-    const __mmask16 ok = any & static_cast<__mmask16>(~(bad_dz | bad_d)) & valid;
-    _mm512_mask_compressstoreu_epi32(pairs + num_pairs, ok,
-                                     _mm512_add_epi32(_mm512_set1_epi32(first_pos + q0), lanes));
-    num_pairs += __builtin_popcount(ok);
   }
   return num_pairs;
 }
 
-// The float constants of FilterEq5.
-struct Eq5Constants {
-  float r_err, min_den, tol_rel, tol_abs, tol_d2, two_pmin, two_pmax, tol_m;
+// The constants of ExactPairsAvx (ProcessPair's).
+struct ExactConstants {
+  double minb2, p_min, p_max;
 };
 
-// Transposes rows (4 floats at base + stride · index[l], l < 16) into four
-// vectors of 16 lanes (columns 0…3).
-__attribute__((target("avx512f"))) inline void Columns16(const float* base, int stride,
-                                                         const int* index, __m512* c0, __m512* c1,
-                                                         __m512* c2, __m512* c3) {
-  __m512 r[4];
-  for (int l = 0; l < 4; ++l) {
-    __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(base + stride * index[l]));
-    v = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 4]), 1);
-    v = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 8]), 2);
-    r[l] = _mm512_insertf32x4(v, _mm_loadu_ps(base + stride * index[l + 12]), 3);
+// ProcessPair's exact tests (eq. (3), (g), eq. (5)) for the candidate pairs
+// q < n, the four segments of a pair in the four lanes: the same double
+// operations lane by lane as ProcessPair (no contraction, IEEE division),
+// so the same circles with the same bits pass. Footprints are pair_d_
+// records (NaN directions for missing segments pass nothing). Stores every
+// lane's radius and centre at 4q + s of radius, cx, cy, appends the passing
+// 4q + s to ids (ascending) and returns their count. ids needs room for
+// 4n + 4.
+__attribute__((target("avx"))) int ExactPairsAvx(const double* rec, const int* cand_row,
+                                                 const int* cand_pos, const int* overlap, int n,
+                                                 const ExactConstants& k, double* radius,
+                                                 double* cx, double* cy, int* ids) {
+  const __m256d minb2 = _mm256_set1_pd(k.minb2);
+  const __m256d p_min = _mm256_set1_pd(k.p_min), p_max = _mm256_set1_pd(k.p_max);
+  const __m256d two_pmin = _mm256_set1_pd(2.0 * k.p_min), two_pmax = _mm256_set1_pd(2.0 * k.p_max);
+  const __m256d two = _mm256_set1_pd(2.0), eps = _mm256_set1_pd(1e-9);
+  const __m256d min_den = _mm256_set1_pd(2e-12), zero = _mm256_setzero_pd();
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  int num_ids = 0;
+  for (int q = 0; q < n; ++q) {
+    const double* ri = rec + kPairDoubles * cand_row[q];
+    const double* rj = rec + kPairDoubles * overlap[cand_pos[q]];
+    const __m256d xi = _mm256_broadcast_sd(ri), yi = _mm256_broadcast_sd(ri + 1);
+    const __m256d zi = _mm256_broadcast_sd(ri + 2);
+    const __m256d zj = _mm256_broadcast_sd(rj + 2);
+    const __m256d xj = _mm256_broadcast_sd(rj), yj = _mm256_broadcast_sd(rj + 1);
+    const __m256d dx = _mm256_sub_pd(xj, xi), dy = _mm256_sub_pd(yj, yi);
+    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    // A = z_i² − z_j² + d², B = z_j − z_i; t_hi, t_lo as in ProcessPair
+    // (max(−B, x) keeps −B on ties, as std::max does).
+    const __m256d zz = _mm256_sub_pd(_mm256_mul_pd(zi, zi), _mm256_mul_pd(zj, zj));
+    const __m256d A = _mm256_add_pd(zz, d2);
+    const __m256d B = _mm256_sub_pd(zj, zi);
+    const __m256d t_hi = _mm256_add_pd(
+        _mm256_mul_pd(_mm256_sub_pd(A, _mm256_mul_pd(two_pmin, B)), _mm256_broadcast_sd(ri + 3)),
+        eps);
+    const __m256d t_lo =
+        _mm256_sub_pd(_mm256_max_pd(_mm256_mul_pd(_mm256_sub_pd(A, _mm256_mul_pd(two_pmax, B)),
+                                                  _mm256_broadcast_sd(ri + 4)),
+                                    _mm256_xor_pd(B, sign)),
+                      eps);
+    const __m256d ux = _mm256_loadu_pd(ri + 8), uy = _mm256_loadu_pd(ri + 12);
+    const __m256d t = _mm256_add_pd(_mm256_mul_pd(dx, ux), _mm256_mul_pd(dy, uy));
+    const __m256d den = _mm256_mul_pd(two, _mm256_sub_pd(_mm256_add_pd(t, zj), zi));
+    const __m256d num =
+        _mm256_add_pd(_mm256_sub_pd(zz, _mm256_mul_pd(_mm256_mul_pd(two, zi), t)), d2);
+    const __m256d r = _mm256_div_pd(num, den);
+    const __m256d c_x = _mm256_add_pd(xi, _mm256_mul_pd(_mm256_add_pd(zi, r), ux));
+    const __m256d c_y = _mm256_add_pd(yi, _mm256_mul_pd(_mm256_add_pd(zi, r), uy));
+    const __m256d wx = _mm256_sub_pd(c_x, xj), wy = _mm256_sub_pd(c_y, yj);
+    const __m256d wa = _mm256_add_pd(_mm256_mul_pd(wx, _mm256_broadcast_sd(rj + 5)),
+                                     _mm256_mul_pd(wy, _mm256_broadcast_sd(rj + 6)));
+    const __m256d w2 = _mm256_add_pd(_mm256_mul_pd(wx, wx), _mm256_mul_pd(wy, wy));
+    // Rejections of ProcessPair, in any order (each lane is all of them):
+    // d² < minb², t outside (t_lo, t_hi), |den| < 2e-12, R outside (p_min,
+    // p_max), wa < 0, wa² < |w|² cos²(β/2 + tol).
+    __m256d ok = _mm256_and_pd(
+        _mm256_cmp_pd(d2, minb2, _CMP_NLT_UQ),
+        _mm256_and_pd(_mm256_cmp_pd(t, t_lo, _CMP_GT_OQ), _mm256_cmp_pd(t, t_hi, _CMP_LT_OQ)));
+    ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_and_pd(den, abs_mask), min_den, _CMP_NLT_UQ));
+    ok = _mm256_and_pd(ok, _mm256_and_pd(_mm256_cmp_pd(r, p_min, _CMP_GT_OQ),
+                                         _mm256_cmp_pd(r, p_max, _CMP_LT_OQ)));
+    ok = _mm256_and_pd(ok, _mm256_cmp_pd(wa, zero, _CMP_NLT_UQ));
+    ok = _mm256_and_pd(
+        ok, _mm256_cmp_pd(_mm256_mul_pd(wa, wa), _mm256_mul_pd(w2, _mm256_broadcast_sd(rj + 7)),
+                          _CMP_NLT_UQ));
+    _mm256_storeu_pd(radius + 4 * q, r);
+    _mm256_storeu_pd(cx + 4 * q, c_x);
+    _mm256_storeu_pd(cy + 4 * q, c_y);
+    const int m = _mm256_movemask_pd(ok);
+    for (int l = 0; l < 4; ++l) {
+      ids[num_ids] = 4 * q + l;
+      num_ids += (m >> l) & 1;
+    }
   }
-  const __m512 t0 = _mm512_unpacklo_ps(r[0], r[1]), t1 = _mm512_unpackhi_ps(r[0], r[1]);
-  const __m512 t2 = _mm512_unpacklo_ps(r[2], r[3]), t3 = _mm512_unpackhi_ps(r[2], r[3]);
-  *c0 = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
-  *c1 = _mm512_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
-  *c2 = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
-  *c3 = _mm512_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+  return num_ids;
 }
 
-// FilterEq5's SSE loop sixteen pairs at a time (the same float operations
-// lane by lane, so the same pairs and segments pass), compacting in place;
-// returns the kept count. The arrays are readable 15 entries past n (all-NaN
-// padding entries).
-__attribute__((target("avx512f,popcnt"))) int FilterEq5Avx512(const Eq5Constants& k,
-                                                              const float* pair_f, int floats,
-                                                              const float* dir4, const int* overlap,
-                                                              int n, int* cand_pos, int* cand_row,
-                                                              uint64_t* cand_seg) {
-  const __m512 r_err = _mm512_set1_ps(k.r_err), min_den = _mm512_set1_ps(k.min_den);
-  const __m512 tol_rel = _mm512_set1_ps(k.tol_rel), tol_abs = _mm512_set1_ps(k.tol_abs);
-  const __m512 tol_d2 = _mm512_set1_ps(k.tol_d2), tol_m = _mm512_set1_ps(k.tol_m);
-  const __m512 two_pmin = _mm512_set1_ps(k.two_pmin), two_pmax = _mm512_set1_ps(k.two_pmax);
-  const __m512 two = _mm512_set1_ps(2.0f), one = _mm512_set1_ps(1.0f);
-  const __m512 zero = _mm512_setzero_ps();
-  int kept = 0;
-  for (int q0 = 0; q0 < n; q0 += 16) {
-    const __mmask16 valid = n - q0 >= 16 ? 0xffff : static_cast<__mmask16>((1u << (n - q0)) - 1);
-    int pos[16], row[16], col[16];
-    for (int l = 0; l < 16; ++l) {
-      pos[l] = cand_pos[q0 + l];
-      row[l] = cand_row[q0 + l];
-      col[l] = overlap[pos[l]];
-    }
-    __m512 bx, by, zj, zzj, npx, npy, nmx, nmy, ox, oy, zi, zzi, inv_pmin, inv_pmax, p0, p1;
-    Columns16(pair_f, floats, col, &bx, &by, &zj, &zzj);
-    Columns16(pair_f + 4, floats, col, &npx, &npy, &nmx, &nmy);
-    Columns16(pair_f, floats, row, &ox, &oy, &zi, &zzi);
-    Columns16(pair_f + 8, floats, row, &inv_pmin, &inv_pmax, &p0, &p1);
-    __m512 ux[4], uy[4];
-    Columns16(dir4, 8, row, &ux[0], &ux[1], &ux[2], &ux[3]);
-    Columns16(dir4 + 4, 8, row, &uy[0], &uy[1], &uy[2], &uy[3]);
-    const __m512 dx = _mm512_sub_ps(bx, ox);
-    const __m512 dy = _mm512_sub_ps(by, oy);
-    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
-    const __m512 A = _mm512_add_ps(_mm512_sub_ps(zzi, zzj), d2);
-    const __m512 B = _mm512_sub_ps(zj, zi);
-    const __m512 tol_t = _mm512_add_ps(
-        _mm512_add_ps(tol_abs, _mm512_mul_ps(tol_rel, _mm512_add_ps(_mm512_add_ps(zzi, zzj), d2))),
-        _mm512_mul_ps(tol_d2, d2));
-    const __m512 t_hi =
-        _mm512_add_ps(_mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmin, B)), inv_pmin), tol_t);
-    const __m512 t_lo = _mm512_sub_ps(
-        _mm512_max_ps(_mm512_sub_ps(zero, B),
-                      _mm512_mul_ps(_mm512_sub_ps(A, _mm512_mul_ps(two_pmax, B)), inv_pmax)),
-        tol_t);
-    const __m512 cp =
-        _mm512_sub_ps(zero, _mm512_add_ps(_mm512_mul_ps(npx, dx), _mm512_mul_ps(npy, dy)));
-    const __m512 cm =
-        _mm512_sub_ps(zero, _mm512_add_ps(_mm512_mul_ps(nmx, dx), _mm512_mul_ps(nmy, dy)));
-    __mmask16 any = 0;
-    __m512i seg = _mm512_setzero_si512();
-    for (int s = 0; s < 4; ++s) {
-      const __m512 sx = ux[s], sy = uy[s];
-      const __m512 t = _mm512_add_ps(_mm512_mul_ps(dx, sx), _mm512_mul_ps(dy, sy));
-      const __mmask16 in_window =
-          _mm512_cmp_ps_mask(t, t_lo, _CMP_GT_OQ) & _mm512_cmp_ps_mask(t, t_hi, _CMP_LT_OQ);
-      const __m512 den = _mm512_mul_ps(two, _mm512_add_ps(t, B));
-      const __m512 num = _mm512_sub_ps(A, _mm512_mul_ps(_mm512_mul_ps(two, zi), t));
-      const __m512 inv_den = _mm512_div_ps(one, den);
-      const __m512 reach_c = _mm512_add_ps(zi, _mm512_mul_ps(num, inv_den));
-      const __m512 lim = _mm512_sub_ps(zero, _mm512_add_ps(tol_m, _mm512_mul_ps(r_err, inv_den)));
-      const __m512 fp = _mm512_add_ps(
-          cp,
-          _mm512_mul_ps(reach_c, _mm512_add_ps(_mm512_mul_ps(npx, sx), _mm512_mul_ps(npy, sy))));
-      const __m512 fm = _mm512_add_ps(
-          cm,
-          _mm512_mul_ps(reach_c, _mm512_add_ps(_mm512_mul_ps(nmx, sx), _mm512_mul_ps(nmy, sy))));
-      const __mmask16 in_beam =
-          _mm512_cmp_ps_mask(den, min_den, _CMP_LE_OQ) |
-          (_mm512_cmp_ps_mask(fp, lim, _CMP_GE_OQ) & _mm512_cmp_ps_mask(fm, lim, _CMP_GE_OQ));
-      const __mmask16 pass = in_window & in_beam;
-      any |= pass;
-      seg = _mm512_mask_or_epi32(seg, pass, seg, _mm512_set1_epi32(1 << s));
-    }
-    const __mmask16 m = any & valid;
-    int segs[16];
-    _mm512_storeu_si512(segs, seg);
-    for (int l = 0; l < 16; ++l) {  // in place: kept ≤ q0 + l, already read
-      cand_pos[kept] = pos[l];
-      cand_row[kept] = row[l];
-      cand_seg[kept] = static_cast<uint32_t>(segs[l]);
-      kept += (m >> l) & 1;
-    }
+// Arithmetic of ExactLanesAvx512 that the compiler may not contract into
+// FMA (the opaque rounding-mode forms), so that each lane computes exactly
+// the IEEE operations of ProcessPair.
+__attribute__((target("avx512f"))) inline __m512d Mul(__m512d a, __m512d b) {
+  return _mm512_mul_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
+}
+__attribute__((target("avx512f"))) inline __m512d Add(__m512d a, __m512d b) {
+  return _mm512_add_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
+}
+__attribute__((target("avx512f"))) inline __m512d Sub(__m512d a, __m512d b) {
+  return _mm512_sub_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
+}
+
+// ExactPairsAvx on (pair, segment) lanes, eight at a time: for candidate
+// pair q (footprints cand_row[q], cand_col[q]), the segments s whose bit is
+// set in segs[q] (a superset of those that pass: PairStage1's conservative
+// window test per segment), lane 4q + s. The same double operations lane by
+// lane as ProcessPair. Compress-stores the passing lanes' 4q + s (ids),
+// radius and centre in order; returns their count. `lanes` is scratch of
+// 4n + 16 entries, the outputs need room for 4n + 8.
+__attribute__((target("avx512f,popcnt"))) int ExactLanesAvx512(
+    const double* rec, const int* cand_row, const int* cand_col, const int* segs, int n,
+    const ExactConstants& k, int* lanes, double* radius, double* cx, double* cy, int* ids) {
+  if (n == 0) return 0;
+  // Lanes 4q + s of the set bits, ascending: for each q the offsets of its
+  // bits (table row segs[q]), four stored, popcount kept.
+  alignas(16) static const int kOffsets[16][4] = {
+      {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+      {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+      {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+  int num_lanes = 0;
+  for (int q = 0; q < n; ++q) {
+    const int m = segs[q] & 15;
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(lanes + num_lanes),
+                     _mm_add_epi32(_mm_set1_epi32(4 * q),
+                                   _mm_load_si128(reinterpret_cast<const __m128i*>(kOffsets[m]))));
+    num_lanes += __builtin_popcount(m);
   }
-  return kept;
+  for (int l = 0; l < 8; ++l) lanes[num_lanes + l] = lanes[0];  // valid, masked off
+  const __m512d minb2 = _mm512_set1_pd(k.minb2);
+  const __m512d p_min = _mm512_set1_pd(k.p_min), p_max = _mm512_set1_pd(k.p_max);
+  const __m512d two_pmin = _mm512_set1_pd(2.0 * k.p_min), two_pmax = _mm512_set1_pd(2.0 * k.p_max);
+  const __m512d two = _mm512_set1_pd(2.0), eps = _mm512_set1_pd(1e-9);
+  const __m512d min_den = _mm512_set1_pd(2e-12), zero = _mm512_setzero_pd();
+  const __m512i sign = _mm512_set1_epi64(static_cast<long long>(0x8000000000000000ull));
+  int num_ids = 0;
+  for (int l0 = 0; l0 < num_lanes; l0 += 8) {
+    const __mmask8 valid = num_lanes - l0 >= 8
+                               ? static_cast<__mmask8>(0xff)
+                               : static_cast<__mmask8>((1u << (num_lanes - l0)) - 1);
+    const __m256i id = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes + l0));
+    const __m256i q = _mm256_srli_epi32(id, 2);
+    const __m256i s = _mm256_and_si256(id, _mm256_set1_epi32(3));
+    const __m256i ra = _mm256_slli_epi32(_mm256_i32gather_epi32(cand_row, q, 4), 4);
+    const __m256i rb = _mm256_slli_epi32(_mm256_i32gather_epi32(cand_col, q, 4), 4);
+    const __m512d xi = _mm512_i32gather_pd(ra, rec, 8), yi = _mm512_i32gather_pd(ra, rec + 1, 8);
+    const __m512d zi = _mm512_i32gather_pd(ra, rec + 2, 8);
+    const __m512d xj = _mm512_i32gather_pd(rb, rec, 8), yj = _mm512_i32gather_pd(rb, rec + 1, 8);
+    const __m512d zj = _mm512_i32gather_pd(rb, rec + 2, 8);
+    const __m512d dx = Sub(xj, xi), dy = Sub(yj, yi);
+    const __m512d d2 = Add(Mul(dx, dx), Mul(dy, dy));
+    const __m512d zz = Sub(Mul(zi, zi), Mul(zj, zj));
+    const __m512d A = Add(zz, d2);
+    const __m512d B = Sub(zj, zi);
+    const __m512d t_hi =
+        Add(Mul(Sub(A, Mul(two_pmin, B)), _mm512_i32gather_pd(ra, rec + 3, 8)), eps);
+    const __m512d neg_b = _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(B), sign));
+    const __m512d t_lo = Sub(
+        _mm512_max_pd(Mul(Sub(A, Mul(two_pmax, B)), _mm512_i32gather_pd(ra, rec + 4, 8)), neg_b),
+        eps);
+    const __m256i rs = _mm256_add_epi32(ra, s);
+    const __m512d ux = _mm512_i32gather_pd(rs, rec + 8, 8);
+    const __m512d uy = _mm512_i32gather_pd(rs, rec + 12, 8);
+    const __m512d t = Add(Mul(dx, ux), Mul(dy, uy));
+    const __m512d den = Mul(two, Sub(Add(t, zj), zi));
+    const __m512d num = Add(Sub(zz, Mul(Mul(two, zi), t)), d2);
+    const __m512d r = _mm512_div_round_pd(num, den, _MM_FROUND_CUR_DIRECTION);
+    const __m512d reach = Add(zi, r);
+    const __m512d c_x = Add(xi, Mul(reach, ux));
+    const __m512d c_y = Add(yi, Mul(reach, uy));
+    const __m512d wx = Sub(c_x, xj), wy = Sub(c_y, yj);
+    const __m512d wa = Add(Mul(wx, _mm512_i32gather_pd(rb, rec + 5, 8)),
+                           Mul(wy, _mm512_i32gather_pd(rb, rec + 6, 8)));
+    const __m512d w2 = Add(Mul(wx, wx), Mul(wy, wy));
+    // ProcessPair's rejections (as in ExactPairsAvx).
+    __mmask8 ok = _mm512_mask_cmp_pd_mask(valid, d2, minb2, _CMP_NLT_UQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, t, t_lo, _CMP_GT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, t, t_hi, _CMP_LT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, _mm512_abs_pd(den), min_den, _CMP_NLT_UQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, r, p_min, _CMP_GT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, r, p_max, _CMP_LT_OQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, wa, zero, _CMP_NLT_UQ);
+    ok = _mm512_mask_cmp_pd_mask(ok, Mul(wa, wa), Mul(w2, _mm512_i32gather_pd(rb, rec + 7, 8)),
+                                 _CMP_NLT_UQ);
+    _mm512_mask_compressstoreu_pd(radius + num_ids, ok, r);
+    _mm512_mask_compressstoreu_pd(cx + num_ids, ok, c_x);
+    _mm512_mask_compressstoreu_pd(cy + num_ids, ok, c_y);
+    _mm512_mask_compressstoreu_epi32(ids + num_ids, ok, _mm512_castsi256_si512(id));
+    num_ids += __builtin_popcount(ok);
+  }
+  return num_ids;
 }
 
 bool HasAvx512() {
@@ -475,9 +606,6 @@ CirclingFast::CirclingFast(const CirclingOptions& options, CirclingSimd max_simd
 void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   const CirclingOptions& o = options_;
   prepared_.clear();
-  origin_x_.clear();
-  origin_y_.clear();
-  range_.clear();
   dirs_.clear();
   dir_x_.clear();
   dir_y_.clear();
@@ -503,6 +631,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
   // pair tests.
   pair_f_.assign(kPairFloats * static_cast<size_t>(n + 1), nan);
   dir4_.assign(8 * static_cast<size_t>(n + 1), nan);  // ≤ 4 directions (x, then y)
+  // Every prepared entry of pair_d_ is written whole below.
+  pair_d_.resize(kPairDoubles * static_cast<size_t>(n + 1));
   int max_segments = 0;
   double max_coord = 0.0;
   // Rotations of the beam axis to the φ1 segments and to the sector edges,
@@ -552,6 +682,8 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
       if (s < 4) {
         dir4_[8 * static_cast<size_t>(a) + s] = static_cast<float>(u.x());
         dir4_[8 * static_cast<size_t>(a) + 4 + s] = static_cast<float>(u.y());
+        pair_d_[kPairDoubles * static_cast<size_t>(a) + 8 + s] = u.x();
+        pair_d_[kPairDoubles * static_cast<size_t>(a) + 12 + s] = u.y();
       }
       dirs_.push_back(u);
       dir_x_.push_back(static_cast<float>(u.x()));
@@ -610,10 +742,19 @@ void CirclingFast::Prepare(const std::vector<Footprint>& fp) {
     pf[8] = static_cast<float>(p.inv_2_pmin);
     pf[9] = static_cast<float>(p.inv_2_pmax);
     pf[10] = pf[11] = 0.0f;
+    double* pd = &pair_d_[kPairDoubles * static_cast<size_t>(a)];
+    pd[0] = ox;
+    pd[1] = oy;
+    pd[2] = p.range_m;
+    pd[3] = p.inv_2_pmin;
+    pd[4] = p.inv_2_pmax;
+    pd[5] = p.axis.x();
+    pd[6] = p.axis.y();
+    pd[7] = p.cos_half2;
+    for (int s = p.num_segments; s < 4; ++s) {
+      pd[8 + s] = pd[12 + s] = std::numeric_limits<double>::quiet_NaN();
+    }
     prepared_.push_back(p);
-    origin_x_.push_back(p.origin.x());
-    origin_y_.push_back(p.origin.y());
-    range_.push_back(p.range_m);
   }
   // Bound on the error of a float coordinate difference (≥ 16× the
   // rounding 2^-24 |x| of each coordinate).
@@ -652,65 +793,10 @@ void CirclingFast::FillBoxRow(int a) {
 #endif
 }
 
-void CirclingFast::SetStage1Constants() {
-#if defined(SALIENT_CIRCLING_AVX)
-  // The same values as PairStage1's SSE path computes per row.
-  const CirclingOptions& o = options_;
-  const double span = 2.0 * (o.r_max_m + o.p_max_m) + 1.0;
-  const double inv_max = 0.5 / (std::max(o.r_min_m, 0.0) + o.p_min_m);
-  const float tol_m = static_cast<float>(1e-4 + 4e-6 * span);
-  Stage1Constants& r = stage1_constants_;
-  r.two_pmin = static_cast<float>(2.0 * o.p_min_m);
-  r.two_pmax = static_cast<float>(2.0 * o.p_max_m);
-  r.minb2 = static_cast<float>(std::max(0.0, o.min_baseline_m - tol_m) *
-                               std::max(0.0, o.min_baseline_m - tol_m));
-  r.reach0 = static_cast<float>(2.0 * o.p_max_m + tol_m);
-  r.tol_m = tol_m;
-  r.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
-  r.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
-  r.tol_d2 = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
-#endif
-}
-
 void CirclingFast::PairStage1(int a) {
   int* pairs = cand_pos_.data();  // sized by Run; no calls in the loops
   const int first_pair = num_cand_;
   int num_pairs = num_cand_;
-#if defined(SALIENT_CIRCLING_AVX)
-  if (avx_) {
-    // The row-invariant constants are in stage1_constants_.
-    const Stage1Constants& c = stage1_constants_;
-    Stage1Row r;
-    r.two_pmin = c.two_pmin;
-    r.two_pmax = c.two_pmax;
-    r.minb2 = c.minb2;
-    r.reach0 = c.reach0;
-    r.tol_m = c.tol_m;
-    r.tol_rel = c.tol_rel;
-    r.tol_abs = c.tol_abs;
-    r.tol_d2 = c.tol_d2;
-    const Prepared& pa = prepared_[a];
-    const float* fa = &pair_f_[kPairFloats * static_cast<size_t>(a)];
-    r.ox = fa[0];
-    r.oy = fa[1];
-    r.zi = fa[2];
-    r.zzi = fa[3];
-    r.inv_pmin = fa[8];
-    r.inv_pmax = fa[9];
-    r.ux = dir_x_.data() + pa.dir_begin;
-    r.uy = dir_y_.data() + pa.dir_begin;
-    r.num_segments = pa.num_segments;
-    const int* overlap = overlap_.data() + overlap_begin_[a];
-    const int num_overlap = overlap_begin_[a + 1] - overlap_begin_[a];
-    num_pairs = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                       overlap_begin_[a], pairs, num_pairs)
-                        : Stage1Avx(r, pair_f_.data(), kPairFloats, overlap, num_overlap,
-                                    overlap_begin_[a], pairs, num_pairs);
-    for (int q = first_pair; q < num_pairs; ++q) cand_row_[q] = a;
-    num_cand_ = num_pairs;
-    return;
-  }
-#endif
 #if defined(__SSE2__)
   // The overlapping footprints b > a of row a (a few percent of the row):
   // overlap_[overlap_begin_[a], overlap_begin_[a + 1]), ascending; the flat
@@ -857,29 +943,13 @@ void CirclingFast::FilterEq5() {
     const __m128 two_pmax = _mm_set1_ps(static_cast<float>(2.0 * o.p_max_m));
     const __m128 tol_m4 = _mm_set1_ps(tol_m);
     const __m128 zero = _mm_setzero_ps();
-    // Four (SSE) or sixteen (AVX-512) pairs at a time from the flat list (any
+    // Four pairs at a time from the flat list (any
     // rows); padding lanes use the all-NaN entries np and pass nothing.
     const int n = num_cand_;
     for (int l = 0; l < 15; ++l) {
       cand_pos_[n + l] = overlap_begin_[np];
       cand_row_[n + l] = np;
     }
-#if defined(SALIENT_CIRCLING_AVX)
-    if (avx512_) {
-      Eq5Constants k;
-      k.r_err = static_cast<float>(delta_num + o.p_max_m * delta_den);
-      k.min_den = static_cast<float>(10.0 * delta_den);
-      k.tol_rel = 4e-6f * static_cast<float>(1.0 + inv_max);
-      k.tol_abs = static_cast<float>((4e-6 + 4.0 * coord_tol_) * (1.0 + inv_max) + 1e-6);
-      k.tol_d2 = static_cast<float>(2.0 * coord_tol_ * (1.0 + inv_max));
-      k.two_pmin = static_cast<float>(2.0 * o.p_min_m);
-      k.two_pmax = static_cast<float>(2.0 * o.p_max_m);
-      k.tol_m = tol_m;
-      num_cand_ = FilterEq5Avx512(k, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(), n,
-                                  cand_pos_.data(), cand_row_.data(), seg_out);
-      return;
-    }
-#endif
     int kept = 0;
     for (int q0 = 0; q0 < n; q0 += 4) {
       int pos[4], row[4];
@@ -975,6 +1045,48 @@ void CirclingFast::FilterEq5() {
   for (int q = 0; q < num_cand_; ++q) seg_out[q] = ~uint64_t{0};
 }
 
+void CirclingFast::ExactPairs() {
+#if defined(SALIENT_CIRCLING_AVX)
+  const CirclingOptions& o = options_;
+  const size_t lanes = 4 * static_cast<size_t>(num_cand_) + 4;
+  if (ex_radius_.size() < lanes) {
+    ex_radius_.resize(lanes);
+    ex_cx_.resize(lanes);
+    ex_cy_.resize(lanes);
+    ex_ids_.resize(lanes);
+  }
+  ExactConstants k;
+  k.minb2 = o.min_baseline_m * o.min_baseline_m;
+  k.p_min = o.p_min_m;
+  k.p_max = o.p_max_m;
+  // ExactPairsAvx stores every lane's values at 4q + s, ExactLanesAvx512
+  // the passing ones in order.
+  const bool compressed = avx512_;
+  if (compressed) ex_lanes_.resize(lanes + 16);
+  const int num_ids =
+      compressed ? ExactLanesAvx512(pair_d_.data(), cand_row_.data(), cand_col_.data(),
+                                    cand_segs_.data(), num_cand_, k, ex_lanes_.data(),
+                                    ex_radius_.data(), ex_cx_.data(), ex_cy_.data(), ex_ids_.data())
+                 : ExactPairsAvx(pair_d_.data(), cand_row_.data(), cand_pos_.data(),
+                                 overlap_.data(), num_cand_, k, ex_radius_.data(), ex_cx_.data(),
+                                 ex_cy_.data(), ex_ids_.data());
+  // The circles in order (pairs, then segments), as ProcessPair appends
+  // them.
+  const size_t first = circle_cands_.size();
+  circle_cands_.resize(first + num_ids);
+  CircleCand* out = circle_cands_.data() + first;
+  for (int t = 0; t < num_ids; ++t) {
+    const int id = ex_ids_[t];
+    const int v = compressed ? t : id;
+    const int q = id >> 2;
+    const int a = cand_row_[q];
+    const int pos = cand_pos_[q];
+    out[t] = {Vec2(ex_cx_[v], ex_cy_[v]), ex_radius_[v], a, overlap_[pos], id & 3, pos + 1,
+              overlap_begin_[a + 1]};
+  }
+#endif
+}
+
 void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const int b = overlap_[pos];
   const CirclingOptions& o = options_;
@@ -998,9 +1110,6 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
   const double t_hi = (A - 2.0 * o.p_min_m * B) * pi.inv_2_pmin + 1e-9;
   const double t_lo = std::max(-B, (A - 2.0 * o.p_max_m * B) * pi.inv_2_pmax) - 1e-9;
   if (!(t_lo < t_hi)) return;
-  const uint64_t* row_i = adjacency_.data() + static_cast<size_t>(a) * words_;
-  const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(b) * words_;
-  int shared_begin = -1;  // shared_ list of this pair not built yet
   // Segments by chunks of 64: those of `segments` (chunk 0) or all (later
   // chunks), in order, each through the exact interval test and then eq. (3).
   for (int s0 = 0; s0 < pi.num_segments; s0 += 64) {
@@ -1023,56 +1132,64 @@ void CirclingFast::ProcessPair(int a, int pos, uint64_t segments) {
       const double wa = w.dot(pj.axis);
       if (wa < 0.0 || wa * wa < w.squaredNorm() * pj.cos_half2) continue;
       // Third footprints k > j: the centre lies in the sector boxes of i, j
-      // and k, so k overlaps both i and j (bit k of row_i & row_j), listed
-      // once per pair in shared_. The circle and its list go to
-      // TestThirdFootprints.
-      if (shared_begin < 0) {
-        shared_begin = num_shared_;
-        if (static_cast<size_t>(num_shared_ + words_ * 64 + 16) > shared_.size()) {
-          shared_.resize(2 * shared_.size() + words_ * 64 + 16);
-        }
-        const int w0 = (b + 1) >> 6;
-        for (int word = w0; word < words_; ++word) {
-          uint64_t bits = row_i[word] & row_j[word];
-          if (word == w0) bits &= ~uint64_t{0} << ((b + 1) & 63);
-          num_shared_ = AppendBits(bits, word << 6, shared_.data(), num_shared_);
-        }
-      }
-      circle_cands_.push_back({center, radius, a, b, s, shared_begin, num_shared_});
+      // and k, so k overlaps both i and j: k follows j in i's overlap list
+      // (from pos + 1 to the row's end) and has bit k in row j, which
+      // TestThirdFootprints tests.
+      circle_cands_.push_back({center, radius, a, b, s, pos + 1, overlap_begin_[a + 1]});
     }
   }
 }
 
 #if defined(SALIENT_CIRCLING_AVX)
 // TestThirdFootprints' squared (i) pass eight k at a time (the same double
-// operations lane by lane, so the same (circle, k) pass), kept pairs
-// compress-stored in order. `shared` is readable eight entries past each
-// list (masked lanes are not loaded).
+// operations lane by lane, no FMA, so the same (circle, k) pass), kept pairs
+// compress-stored in order. `overlap` is readable eight entries past each
+// list; k without bit k in row `second` of `adjacency` (words per row) are
+// masked off, and masked lanes are not loaded. Origins and ranges of k are
+// read from the pair_d_ records `rec`.
 __attribute__((target("avx512f,popcnt"))) int CirclingFast::SquaredTangencyAvx512(
-    const CircleCand* cands, int num_cands, const int* shared, const double* ox, const double* oy,
-    const double* z, double sigma, int* tri_circle, int* tri_k) {
+    const CircleCand* cands, int num_cands, const int* overlap, const uint64_t* adjacency,
+    int words, const double* rec, double sigma, int* tri_circle, int* tri_k) {
   const __m512d sig = _mm512_set1_pd(sigma);
   const __m512d zero = _mm512_setzero_pd();
+  const __m512i ones = _mm512_set1_epi64(1);
+  const __m256i low6 = _mm256_set1_epi32(63);
   int n = 0;
   for (int ci = 0; ci < num_cands; ++ci) {
     const CircleCand& c = cands[ci];
     const __m512d cx = _mm512_set1_pd(c.center.x()), cy = _mm512_set1_pd(c.center.y());
     const __m512d radius = _mm512_set1_pd(c.radius_m);
     const __m512i circle = _mm512_set1_epi32(ci);
-    for (int q = c.shared_begin; q < c.shared_end; q += 8) {
-      const __mmask8 valid = c.shared_end - q >= 8
-                                 ? static_cast<__mmask8>(0xff)
-                                 : static_cast<__mmask8>((1u << (c.shared_end - q)) - 1);
-      const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(shared + q));
-      const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, k, ox, 8));
-      const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, k, oy, 8));
-      const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, k, z, 8);
-      const __m512d dist2 = _mm512_add_pd(_mm512_mul_pd(vx, vx), _mm512_mul_pd(vy, vy));
+    const long long* row_j =
+        reinterpret_cast<const long long*>(adjacency + static_cast<size_t>(c.second) * words);
+    // Rows of up to 512 bits in a register (words past the row masked to 0).
+    const __m512i row_reg =
+        words <= 8 ? _mm512_maskz_loadu_epi64(static_cast<__mmask8>((1u << words) - 1), row_j)
+                   : _mm512_setzero_si512();
+    for (int q = c.list_begin; q < c.list_end; q += 8) {
+      const __mmask8 in_list = c.list_end - q >= 8
+                                   ? static_cast<__mmask8>(0xff)
+                                   : static_cast<__mmask8>((1u << (c.list_end - q)) - 1);
+      const __m256i k = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(overlap + q));
+      // Bit k of row j: word k >> 6, bit k & 63.
+      const __m256i word_index = _mm256_srli_epi32(k, 6);
+      const __m512i word =
+          words <= 8
+              ? _mm512_permutexvar_epi64(_mm512_cvtepu32_epi64(word_index), row_reg)
+              : _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), in_list, word_index, row_j, 8);
+      const __m512i bit = _mm512_srlv_epi64(word, _mm512_cvtepi32_epi64(_mm256_and_si256(k, low6)));
+      const __mmask8 valid = _mm512_mask_test_epi64_mask(in_list, bit, ones);
+      const __m256i rk = _mm256_slli_epi32(k, 4);  // k · kPairDoubles
+      const __m512d vx = _mm512_sub_pd(cx, _mm512_mask_i32gather_pd(zero, valid, rk, rec, 8));
+      const __m512d vy = _mm512_sub_pd(cy, _mm512_mask_i32gather_pd(zero, valid, rk, rec + 1, 8));
+      const __m512d zk = _mm512_mask_i32gather_pd(zero, valid, rk, rec + 2, 8);
+      // Not contracted into FMA (Mul, Add): the scalar loop's roundings.
+      const __m512d dist2 = Add(Mul(vx, vx), Mul(vy, vy));
       const __m512d lo = _mm512_sub_pd(_mm512_add_pd(radius, zk), sig);
       const __m512d hi = _mm512_add_pd(_mm512_add_pd(radius, zk), sig);
-      const __mmask8 below_hi = _mm512_cmp_pd_mask(dist2, _mm512_mul_pd(hi, hi), _CMP_LT_OQ);
+      const __mmask8 below_hi = _mm512_cmp_pd_mask(dist2, Mul(hi, hi), _CMP_LT_OQ);
       const __mmask8 lo_pos = _mm512_cmp_pd_mask(lo, zero, _CMP_GT_OQ);
-      const __mmask8 above_lo = _mm512_cmp_pd_mask(dist2, _mm512_mul_pd(lo, lo), _CMP_GT_OQ);
+      const __mmask8 above_lo = _mm512_cmp_pd_mask(dist2, Mul(lo, lo), _CMP_GT_OQ);
       const __mmask8 pass = below_hi & static_cast<__mmask8>(~lo_pos | above_lo) & valid;
       _mm512_mask_compressstoreu_epi32(tri_k + n, pass, _mm512_castsi256_si512(k));
       _mm512_mask_compressstoreu_epi32(tri_circle + n, pass, circle);
@@ -1088,23 +1205,25 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   const double minb2 = o.min_baseline_m * o.min_baseline_m;
   // Flat loops over all circles of the window (independent iterations, no
   // per-circle latency chain). First the squared form of (i) for every
-  // (circle, shared k), without branches: (circle, k) kept in order.
+  // (circle, k overlapping i and j), without branches: (circle, k) kept in
+  // order.
   size_t total = 0;
-  for (const CircleCand& c : circle_cands_) total += c.shared_end - c.shared_begin;
+  for (const CircleCand& c : circle_cands_) total += c.list_end - c.list_begin;
   tri_circle_.resize(total + 16);
   tri_k_.resize(total + 16);
   int n = 0;
 #if defined(SALIENT_CIRCLING_AVX)
   if (avx512_) {
     n = SquaredTangencyAvx512(circle_cands_.data(), static_cast<int>(circle_cands_.size()),
-                              shared_.data(), origin_x_.data(), origin_y_.data(), range_.data(),
-                              o.sigma_m, tri_circle_.data(), tri_k_.data());
+                              overlap_.data(), adjacency_.data(), words_, pair_d_.data(), o.sigma_m,
+                              tri_circle_.data(), tri_k_.data());
   } else
 #endif
     for (int ci = 0; ci < static_cast<int>(circle_cands_.size()); ++ci) {
       const CircleCand& c = circle_cands_[ci];
-      for (int q = c.shared_begin; q < c.shared_end; ++q) {
-        const int k = shared_[q];
+      const uint64_t* row_j = adjacency_.data() + static_cast<size_t>(c.second) * words_;
+      for (int q = c.list_begin; q < c.list_end; ++q) {
+        const int k = overlap_[q];
         const Prepared& pk = prepared_[k];
         const Vec2 v = c.center - pk.origin;
         // (i): |D − R − z_k| < σ, on D² (D ≥ 0).
@@ -1113,7 +1232,8 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
         const double hi = c.radius_m + pk.range_m + o.sigma_m;
         tri_circle_[n] = ci;
         tri_k_[n] = k;
-        n += (dist2 < hi * hi) & !((lo > 0.0) & !(dist2 > lo * lo));
+        n += static_cast<int>((row_j[k >> 6] >> (k & 63)) & 1) & (dist2 < hi * hi) &
+             !((lo > 0.0) & !(dist2 > lo * lo));
       }
     }
   // Then the exact tests ((i), the third beam, the baselines), compacted the
@@ -1136,13 +1256,16 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
   for (int t = 0; t < kept; ++t) ++support_[tri_circle_[t]];
   // Circles with support, in order (pairs, then segments), each with its
   // confirmers ascending.
-  out->confirmers.reserve(out->confirmers.size() + kept);
-  for (int t = 0; t < kept; ++t) out->confirmers.push_back(prepared_[tri_k_[t]].index);
-  int begin = 0;
+  // `out` is empty. Branch-free: every candidate is written at the next
+  // slot, which only those with support keep.
+  out->confirmers.resize(kept);
+  for (int t = 0; t < kept; ++t) out->confirmers[t] = prepared_[tri_k_[t]].index;
+  out->circles.resize(circle_cands_.size());
+  CircleHypothesis* circles = out->circles.data();
+  int num_circles = 0, begin = 0;
   for (size_t ci = 0; ci < circle_cands_.size(); ++ci) {
-    if (support_[ci] == 0) continue;
     const CircleCand& c = circle_cands_[ci];
-    CircleHypothesis h;
+    CircleHypothesis& h = circles[num_circles];
     h.center = c.center;
     h.radius_m = c.radius_m;
     h.first = prepared_[c.first].index;
@@ -1151,8 +1274,9 @@ void CirclingFast::TestThirdFootprints(CircleCloud* out) {
     h.support = support_[ci];
     h.confirm_begin = begin;
     begin += h.support;
-    out->circles.push_back(h);
+    num_circles += h.support > 0;
   }
+  out->circles.resize(num_circles);
 }
 
 bool CirclingFast::PairMayHaveCircle(int a, int b) const {
@@ -1186,7 +1310,6 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   Prepare(fp);
   const int np = static_cast<int>(prepared_.size());
   words_ = (np + 63) / 64;
-  num_shared_ = 0;
   circle_cands_.clear();
   adjacency_.assign(static_cast<size_t>(np) * words_, 0);
   // Two footprints can only share a circle centre where their boxes
@@ -1228,19 +1351,30 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   cand_pos_.resize(overlap_.size() + 16);
   cand_row_.resize(overlap_.size() + 16);
   cand_seg_.resize(overlap_.size() + 16);
+  cand_col_.resize(overlap_.size() + 16);
+  cand_segs_.resize(overlap_.size() + 16);
   // Pairs (i < j) in input order, segments ascending: circles come out in
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
-  out.circles.reserve(last_circles_);
-  out.confirmers.reserve(last_confirmers_);
   num_cand_ = 0;
-  SetStage1Constants();
-  for (int a = 0; a < np; ++a) PairStage1(a);
-  FilterEq5();
-  for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);
+#if defined(SALIENT_CIRCLING_AVX)
+  if (avx_ && eq5_pretest_) {  // all rows at once
+    const Stage1Row r = MakeStage1Row(options_, coord_tol_);
+    num_cand_ = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, dir4_.data(),
+                                       overlap_.data(), overlap_begin_.data(), np, cand_pos_.data(),
+                                       cand_row_.data(), cand_col_.data(), cand_segs_.data())
+                        : Stage1Avx(r, pair_f_.data(), kPairFloats, dir4_.data(), overlap_.data(),
+                                    overlap_begin_.data(), np, cand_pos_.data(), cand_row_.data());
+  } else
+#endif
+    for (int a = 0; a < np; ++a) PairStage1(a);
+  if (avx_ && eq5_pretest_) {
+    ExactPairs();
+  } else {
+    FilterEq5();
+    for (int q = 0; q < num_cand_; ++q) ProcessPair(cand_row_[q], cand_pos_[q], cand_seg_[q]);
+  }
   TestThirdFootprints(&out);
-  last_circles_ = out.circles.size();
-  last_confirmers_ = out.confirmers.size();
   return out;
 }
 

@@ -25,16 +25,21 @@
 //     the beam) by a box, and tests every pair's boxes for overlap in float
 //     (boxes rounded outwards; SSE, AVX or AVX-512 chosen at run time) into
 //     an upper-triangular bit matrix (np²/8 bytes) and its rows as lists;
-//  2. rejects most overlapping pairs with vectorised float forms of eq. (3)'s
-//     radius window on the φ1 segments (PairStage1) and of eq. (5)
-//     (FilterEq5), both with conservative margins, which also name the
-//     segments that may pass;
+//  2. rejects most overlapping pairs with a vectorised float form of eq.
+//     (3)'s radius window on the φ1 segments (PairStage1, conservative
+//     margins; with AVX-512 it also names the segments that may pass), and
+//     with SSE2 only a float form of eq. (5) (FilterEq5, likewise);
 //  3. repeats the exact double tests on the surviving pairs (i < j) in input
-//     order (ProcessPair), so circles come out in the reference order
-//     without sorting;
+//     order, so circles come out in the reference order without sorting:
+//     ProcessPair (SSE2, or beams of more than four segments), or
+//     ExactPairs with the same double operations per lane (no FMA
+//     contraction, IEEE division, so the same bits): AVX one pair's four
+//     segments per vector, AVX-512 eight of the (pair, segment) lanes named
+//     in step 2;
 //  4. takes third footprints k > j from the footprints overlapping both i
-//     and j (the centre lies in all three boxes) and tests them for all
-//     circles in flat loops (TestThirdFootprints).
+//     and j (the centre lies in all three boxes: k follows j in i's list and
+//     has bit k in row j) and tests them for all circles in flat loops
+//     (TestThirdFootprints).
 #ifndef SALIENT_FEATURES_CIRCLING_H_
 #define SALIENT_FEATURES_CIRCLING_H_
 
@@ -123,35 +128,38 @@ class CirclingFast {
   // Only the segments s < 64 whose bit is set in `segments` are tried (a
   // superset of those with circles); segments ≥ 64 all.
   void ProcessPair(int a, int pos, uint64_t segments);
-  // Third footprints of all circle_cands_ (h)–(j): appends the circles with
-  // support to `out`, in order.
+  // ProcessPair for all candidate pairs with vectorised exact tests (AVX or
+  // AVX-512; beams of at most four segments), in place of FilterEq5 +
+  // ProcessPair: appends the same circle_cands_ in the same order.
+  void ExactPairs();
+  // Third footprints of all circle_cands_ (h)–(j): fills the empty `out`
+  // with the circles with support, in order.
   void TestThirdFootprints(CircleCloud* out);
   struct CircleCand;
   // TestThirdFootprints' squared pass with AVX-512 (only called when the CPU
   // has it); returns the number of kept (circle, k).
-  static int SquaredTangencyAvx512(const CircleCand* cands, int num_cands, const int* shared,
-                                   const double* ox, const double* oy, const double* z,
+  static int SquaredTangencyAvx512(const CircleCand* cands, int num_cands, const int* overlap,
+                                   const uint64_t* adjacency, int words, const double* rec,
                                    double sigma, int* tri_circle, int* tri_k);
   // False when ProcessPair(a, b) certainly registers no circle.
   bool PairMayHaveCircle(int a, int b) const;
   // Fills row a of adjacency_ (bits b > a).
   void FillBoxRow(int a);
-  // Sets stage1_constants_ (after Prepare).
-  void SetStage1Constants();
   // Appends to the candidate pairs (cand_pos_, cand_row_) the footprints
   // b > a overlapping a that pass PairMayHaveCircle's tests in float
-  // (conservative), ascending.
+  // (conservative), ascending. (With AVX or AVX-512 and beams of at most
+  // four segments, Run does all rows in one Stage1Avx or Stage1Avx512 call
+  // instead; the latter also sets cand_col_ and cand_segs_.)
   void PairStage1(int a);
   // Keeps the candidate pairs of which some segment may pass eq. (5) (float,
   // conservative) and sets their cand_seg_.
   void FilterEq5();
 
   CirclingOptions options_;
-  bool avx_ = false;                                 // AVX paths (box pass, pair stage 1)
-  bool avx512_ = false;                              // AVX-512 paths
-  std::vector<Prepared> prepared_;                   // in input order
-  std::vector<double> origin_x_, origin_y_, range_;  // prepared_ as SoA
-  std::vector<Vec2> dirs_;                           // segment directions φ1 (unit vectors)
+  bool avx_ = false;                // AVX paths (box pass, pair stage 1)
+  bool avx512_ = false;             // AVX-512 paths
+  std::vector<Prepared> prepared_;  // in input order
+  std::vector<Vec2> dirs_;          // segment directions φ1 (unit vectors)
   // Upper-triangular overlap matrix of the prepared footprints' boxes (bit
   // b of row a set for overlapping b > a), one row of words_ 64-bit words
   // per footprint (np²/8 bytes).
@@ -165,26 +173,24 @@ class CirclingFast {
   // overlap_, a, and the segments that may pass.
   std::vector<int> cand_pos_, cand_row_;
   std::vector<uint64_t> cand_seg_;
+  // With AVX-512 also b and the segments s < 4 passing PairStage1's float
+  // window test (bit s).
+  std::vector<int> cand_col_, cand_segs_;
   int num_cand_ = 0;
-  struct Stage1Constants {  // PairStage1's row-invariant float constants
-    float two_pmin, two_pmax, minb2, reach0, tol_m, tol_rel, tol_abs, tol_d2;
-  };
-  Stage1Constants stage1_constants_ = {};
   // Four segment directions (x, then y) per footprint, NaN-padded.
   std::vector<float> dir4_;
   bool eq5_pretest_ = false;  // every footprint has ≤ 4 segments
   // Circles of pairs passing (g) and eq. (5), in output order, with their
-  // third-footprint candidates shared_[shared_begin, shared_end) (k > j
-  // overlapping i and j; one list per pair).
+  // third-footprint candidates: overlap_[list_begin, list_end) are the k > j
+  // overlapping i (the rest of i's list after j); those with bit k in row j
+  // overlap j too.
   struct CircleCand {
     Vec2 center;
     double radius_m;
     int first, second, segment;  // prepared indices a, b; segment s
-    int shared_begin, shared_end;
+    int list_begin, list_end;
   };
   std::vector<CircleCand> circle_cands_;
-  std::vector<int> shared_;  // [0, num_shared_) used
-  int num_shared_ = 0;
   std::vector<int> tri_circle_, tri_k_;  // (circle, k) passing the squared (i)
   std::vector<int> support_;
   // Float copies (SoA, padded to whole 64-bit words) for the vectorised pair
@@ -195,10 +201,16 @@ class CirclingFast {
   // footprint, origins relative, then one all-NaN entry.
   std::vector<float> pair_f_;
   std::vector<float> dir_x_, dir_y_;  // dirs_ as floats
-  double coord_tol_ = 0.0;            // error bound of pair_f_'s coordinate differences
-  std::vector<Vec2> seg_rot_;         // Prepare's rotations (reused)
-  size_t last_circles_ = 0;           // output sizes of the previous call (reserve)
-  size_t last_confirmers_ = 0;
+  // (x, y, z, 1/(2(z + p_min)), 1/(2(z + p_max)), axis x, y, cos_half2, four
+  // segment directions x, then y (NaN-padded)) per footprint for
+  // ExactPairs, absolute; its lane results (4 per candidate pair) and the
+  // passing lanes.
+  std::vector<double> pair_d_;
+  std::vector<double> ex_radius_, ex_cx_, ex_cy_;
+  std::vector<int> ex_ids_;
+  std::vector<int> ex_lanes_;  // ExactLanesAvx512's (pair, segment) lanes
+  double coord_tol_ = 0.0;     // error bound of pair_f_'s coordinate differences
+  std::vector<Vec2> seg_rot_;  // Prepare's rotations (reused)
 };
 
 }  // namespace salient
