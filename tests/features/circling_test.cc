@@ -86,6 +86,38 @@ TEST(CirclingTest, ThirdFootprintMustBeTangentAndSeeTheCentre) {
 // every instruction-set path the CPU offers (SSE2, AVX, AVX-512).
 class CirclingSimdTest : public ::testing::TestWithParam<CirclingSimd> {};
 
+// One random window over a random corner/cylinder/wall world: 8–12 scans
+// of the Pioneer ring along a straight path, 1 cm range noise, 3 % crosstalk.
+std::vector<Footprint> RandomWindow(const SonarRing& ring, Rng* rng) {
+  synth::World world;
+  const Vec2 start(rng->Uniform(-1, 1), rng->Uniform(-1, 1));
+  const double heading = rng->Uniform(-kPi, kPi);
+  const Vec2 dir(std::cos(heading), std::sin(heading));
+  const Vec2 left(-dir.y(), dir.x());
+  const int num_points = 1 + static_cast<int>(rng->Uniform(0, 3));
+  for (int i = 0; i < num_points; ++i) {
+    world.points.push_back(start + rng->Uniform(0, 2) * dir +
+                           rng->Uniform(0.5, 2.0) * (rng->Bernoulli(0.5) ? 1 : -1) * left);
+  }
+  if (rng->Bernoulli(0.6)) {
+    world.cylinders.push_back(
+        {start + rng->Uniform(0, 2) * dir + rng->Uniform(-2, 2) * left, rng->Uniform(0.04, 0.25)});
+  }
+  const double side = rng->Uniform(0.8, 2.5);
+  world.walls.push_back({start - 2.0 * dir + side * left, start + 4.0 * dir + side * left});
+  if (rng->Bernoulli(0.5)) {
+    world.walls.push_back({start - 2.0 * dir - side * left, start + 4.0 * dir - side * left});
+  }
+  const int scans = 8 + static_cast<int>(rng->Uniform(0, 5));
+  std::vector<Pose2> poses = synth::Line(start, start + 0.2 * (scans - 1) * dir, scans);
+  for (Pose2& p : poses) p.theta += rng->Uniform(-0.05, 0.05);
+  std::vector<Footprint> fp = synth::Window(world, ring, poses, rng, 0.01, 0.01);
+  for (Footprint& f : fp) {
+    if (rng->Bernoulli(0.03)) f.range_m = rng->Uniform(0.1, 4.0);  // crosstalk
+  }
+  return fp;
+}
+
 // Checks CirclingFast (capped at `simd`) against the reference on
 // `num_windows` random windows; returns false when the CPU lacks `simd`.
 bool CheckRandomWindows(const CirclingOptions& o, CirclingSimd simd, int num_windows,
@@ -95,32 +127,7 @@ bool CheckRandomWindows(const CirclingOptions& o, CirclingSimd simd, int num_win
   if (fast.simd() != simd) return false;
   Rng rng(2026);
   for (int w = 0; w < num_windows; ++w) {
-    synth::World world;
-    const Vec2 start(rng.Uniform(-1, 1), rng.Uniform(-1, 1));
-    const double heading = rng.Uniform(-kPi, kPi);
-    const Vec2 dir(std::cos(heading), std::sin(heading));
-    const Vec2 left(-dir.y(), dir.x());
-    const int num_points = 1 + static_cast<int>(rng.Uniform(0, 3));
-    for (int i = 0; i < num_points; ++i) {
-      world.points.push_back(start + rng.Uniform(0, 2) * dir +
-                             rng.Uniform(0.5, 2.0) * (rng.Bernoulli(0.5) ? 1 : -1) * left);
-    }
-    if (rng.Bernoulli(0.6)) {
-      world.cylinders.push_back(
-          {start + rng.Uniform(0, 2) * dir + rng.Uniform(-2, 2) * left, rng.Uniform(0.04, 0.25)});
-    }
-    const double side = rng.Uniform(0.8, 2.5);
-    world.walls.push_back({start - 2.0 * dir + side * left, start + 4.0 * dir + side * left});
-    if (rng.Bernoulli(0.5)) {
-      world.walls.push_back({start - 2.0 * dir - side * left, start + 4.0 * dir - side * left});
-    }
-    const int scans = 8 + static_cast<int>(rng.Uniform(0, 5));
-    std::vector<Pose2> poses = synth::Line(start, start + 0.2 * (scans - 1) * dir, scans);
-    for (Pose2& p : poses) p.theta += rng.Uniform(-0.05, 0.05);
-    std::vector<Footprint> fp = synth::Window(world, ring, poses, &rng, 0.01, 0.01);
-    for (Footprint& f : fp) {
-      if (rng.Bernoulli(0.03)) f.range_m = rng.Uniform(0.1, 4.0);  // crosstalk
-    }
+    const std::vector<Footprint> fp = RandomWindow(ring, &rng);
     const CircleCloud ref = CirclingReference(fp, o);
     const CircleCloud got = fast.Run(fp);
     EXPECT_EQ(ref.circles.size(), got.circles.size()) << "window " << w;
@@ -168,6 +175,44 @@ TEST_P(CirclingSimdTest, FastEqualsReferenceWithFiveSegments) {
   }
   EXPECT_GT(windows_with_circles, kWindows / 2);
   EXPECT_GT(total_circles, 5 * kWindows);
+}
+
+// Every SIMD level returns the same bytes as the SSE2 level (the vector
+// exact tests repeat ProcessPair's double operations without contraction).
+TEST(CirclingTest, SimdLevelsAgreeToTheBit) {
+  const SonarRing ring = SonarRing::Pioneer3DX();
+  CirclingFast sse2(CirclingOptions{}, CirclingSimd::kSse2);
+  std::vector<CirclingFast> others;
+  for (CirclingSimd level : {CirclingSimd::kAvx, CirclingSimd::kAvx512}) {
+    CirclingFast f(CirclingOptions{}, level);
+    if (f.simd() == level) others.push_back(std::move(f));
+  }
+  if (others.empty()) GTEST_SKIP() << "this CPU has SSE2 only";
+  Rng rng(77);
+  int circles = 0;
+  for (int w = 0; w < 120; ++w) {
+    const std::vector<Footprint> fp = RandomWindow(ring, &rng);
+    const CircleCloud base = sse2.Run(fp);
+    circles += static_cast<int>(base.circles.size());
+    for (CirclingFast& f : others) {
+      const CircleCloud got = f.Run(fp);
+      ASSERT_EQ(base.circles.size(), got.circles.size()) << "window " << w;
+      EXPECT_EQ(base.confirmers, got.confirmers) << "window " << w;
+      for (size_t c = 0; c < base.circles.size(); ++c) {
+        const CircleHypothesis& a = base.circles[c];
+        const CircleHypothesis& b = got.circles[c];
+        EXPECT_EQ(a.first, b.first);
+        EXPECT_EQ(a.second, b.second);
+        EXPECT_EQ(a.segment, b.segment);
+        EXPECT_EQ(a.support, b.support);
+        EXPECT_EQ(a.confirm_begin, b.confirm_begin);
+        EXPECT_EQ(a.radius_m, b.radius_m) << "window " << w << " circle " << c;
+        EXPECT_EQ(a.center.x(), b.center.x()) << "window " << w << " circle " << c;
+        EXPECT_EQ(a.center.y(), b.center.y()) << "window " << w << " circle " << c;
+      }
+    }
+  }
+  EXPECT_GT(circles, 500);
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, CirclingSimdTest,

@@ -18,8 +18,12 @@
 // would "confirm" any circle trivially. Different sonars of one scan are at
 // different positions (≥ 48 mm apart on the Pioneer ring) and are used.
 //
-// Two implementations with identical output (same circles, same order):
-// CirclingReference is the literal loop (the test oracle); CirclingFast
+// Two implementations with the same output: the same circles (pair, segment,
+// support, confirmers) in the same order, centres and radii equal to 1e-9
+// (the reference forms the centre direction through atan2, the fast path
+// from the segment's unit vector); CirclingFast's output is the same at every
+// SIMD level to the bit. CirclingReference is the literal loop (the test
+// oracle); CirclingFast
 //  1. bounds, per footprint, the annular sector that holds every circle
 //     centre it can take part in (radii z + p_min − σ … z + p_max + σ inside
 //     the beam) by a box, and tests every pair's boxes for overlap in float
