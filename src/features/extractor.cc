@@ -25,14 +25,28 @@ PointObservation MakePointObservation(double t, const Vec2& p, const Mat2& cov_p
   return obs;
 }
 
+namespace {
+
+// The options with the refinement's and the line fit's range σ taken from the
+// ring and the refinement's radius bound from circling.p_max_m.
+FeatureExtractor::Options WithRingNoise(FeatureExtractor::Options o, const SonarRing& ring) {
+  o.refine.range_sigma_base_m = ring.range_sigma_base_m;
+  o.refine.range_sigma_per_m = ring.range_sigma_per_m;
+  o.refine.max_radius_m = o.circling.p_max_m;
+  o.lines.range_sigma_base_m = ring.range_sigma_base_m;
+  o.lines.range_sigma_per_m = ring.range_sigma_per_m;
+  return o;
+}
+
+}  // namespace
+
 FeatureExtractor::FeatureExtractor(const SonarRing& ring, const Options& options)
-    : ring_(ring), options_(options), active_(ring.ActiveIndices()), circling_(options.circling) {
+    : ring_(ring),
+      options_(WithRingNoise(options, ring)),
+      active_(ring.ActiveIndices()),
+      circling_(options.circling),
+      lines_(options_.lines) {
   assert(options_.window_scans >= 1);
-  options_.refine.range_sigma_base_m = ring.range_sigma_base_m;
-  options_.refine.range_sigma_per_m = ring.range_sigma_per_m;
-  options_.refine.max_radius_m = options_.circling.p_max_m;
-  options_.lines.range_sigma_base_m = ring.range_sigma_base_m;
-  options_.lines.range_sigma_per_m = ring.range_sigma_per_m;
 }
 
 FeatureObservations FeatureExtractor::AddScan(const Pose2& odom_pose, const SonarScanRecord& scan,
@@ -142,7 +156,7 @@ FeatureObservations FeatureExtractor::Extract(bool flush, ExtractionDetail* deta
   if (options_.extract_lines) {
     std::vector<bool> usable(fp.size());
     for (size_t i = 0; i < fp.size(); ++i) usable[i] = !used[i];
-    d.lines = ExtractLines(fp, usable, options_.lines);
+    d.lines = lines_.Extract(fp, usable);
     for (const LineFit& l : d.lines) {
       const bool emit = mature(l.support) && try_consume(l.support);
       d.line_emitted.push_back(emit);

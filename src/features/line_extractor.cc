@@ -59,8 +59,24 @@ LineFit FitLine(const std::vector<Vec2>& points, double sigma_floor_m) {
   return fit;
 }
 
+LineExtractor::LineExtractor(const LineExtractorOptions& options)
+    : options_(options),
+      num_alpha_cells_(static_cast<int>(std::ceil(2.0 * kPi / options.alpha_bin_rad))) {
+  assert(options_.alpha_bin_rad > 0.0 && options_.rho_bin_m > 0.0);
+  cell_normal_.resize(num_alpha_cells_);
+  for (int a = 0; a < num_alpha_cells_; ++a) {
+    cell_normal_[a] = Normal(-kPi + (a + 0.5) * options_.alpha_bin_rad);
+  }
+}
+
 std::vector<LineFit> ExtractLines(const std::vector<Footprint>& fp, const std::vector<bool>& usable,
                                   const LineExtractorOptions& o) {
+  return LineExtractor(o).Extract(fp, usable);
+}
+
+std::vector<LineFit> LineExtractor::Extract(const std::vector<Footprint>& fp,
+                                            const std::vector<bool>& usable) {
+  const LineExtractorOptions& o = options_;
   assert(usable.size() == fp.size());
   const int n = static_cast<int>(fp.size());
   std::vector<int> cand;
@@ -73,13 +89,16 @@ std::vector<LineFit> ExtractLines(const std::vector<Footprint>& fp, const std::v
   std::vector<LineFit> lines;
   if (static_cast<int>(cand.size()) < o.min_points) return lines;
 
-  const int na = static_cast<int>(std::ceil(2.0 * kPi / o.alpha_bin_rad));
+  const int na = num_alpha_cells_;
   const double rho_off = rho_extent + o.rho_bin_m;
   const int nr = static_cast<int>(std::ceil(2.0 * rho_off / o.rho_bin_m)) + 1;
-  std::vector<Vec2> bin_normal(na);
-  for (int a = 0; a < na; ++a) bin_normal[a] = Normal(-kPi + (a + 0.5) * o.alpha_bin_rad);
-  std::vector<int> acc(static_cast<size_t>(na) * nr, 0);
-  std::vector<size_t> touched;  // cells that ever received a vote
+  const std::vector<Vec2>& bin_normal = cell_normal_;
+  if (votes_.size() < static_cast<size_t>(na) * nr) votes_.resize(static_cast<size_t>(na) * nr, 0);
+  std::vector<int>& acc = votes_;
+  std::vector<size_t>& touched = touched_;
+  touched.clear();
+  // Cell (α a, ρ r) is acc[r·na + a]; peaks are ranked by a·nr + r.
+  auto rank = [&](size_t cell) { return (cell % na) * nr + cell / na; };
   auto bin_of_angle = [&](double ang) {
     int a = static_cast<int>(std::floor((WrapAngle(ang) + kPi) / o.alpha_bin_rad));
     return std::clamp(a, 0, na - 1);
@@ -89,12 +108,11 @@ std::vector<LineFit> ExtractLines(const std::vector<Footprint>& fp, const std::v
     const Footprint& f = fp[i];
     const int a0 = bin_of_angle(f.axis_rad - 0.5 * f.beam_width_rad);
     const int count = static_cast<int>(std::round(f.beam_width_rad / o.alpha_bin_rad));
-    for (int q = 0; q <= count; ++q) {
-      const int a = (a0 + q) % na;
+    for (int q = 0, a = a0; q <= count; ++q, a = a + 1 < na ? a + 1 : 0) {  // a = (a0 + q) mod na
       const double rho = f.origin.dot(bin_normal[a]) + f.range_m;
       const int r = static_cast<int>(std::floor((rho + rho_off) / o.rho_bin_m));
       if (r < 0 || r >= nr) continue;
-      const size_t cell = static_cast<size_t>(a) * nr + r;
+      const size_t cell = static_cast<size_t>(r) * na + a;
       if (acc[cell] == 0 && delta > 0) touched.push_back(cell);
       acc[cell] += delta;
     }
@@ -105,17 +123,18 @@ std::vector<LineFit> ExtractLines(const std::vector<Footprint>& fp, const std::v
   const int max_attempts = 4 * o.max_lines + 16;
   for (int attempt = 0; attempt < max_attempts && static_cast<int>(lines.size()) < o.max_lines;
        ++attempt) {
-    size_t cell = 0;
+    size_t cell = 0, cell_rank = 0;
     int best = 0;
     for (size_t t : touched) {
-      if (acc[t] > best || (acc[t] == best && t < cell)) {
+      if (acc[t] > best || (acc[t] == best && rank(t) < cell_rank)) {
         best = acc[t];
         cell = t;
+        cell_rank = rank(t);
       }
     }
     if (best < o.min_points) break;
-    double alpha = -kPi + (static_cast<double>(cell / nr) + 0.5) * o.alpha_bin_rad;
-    double rho = -rho_off + (static_cast<double>(cell % nr) + 0.5) * o.rho_bin_m;
+    double alpha = -kPi + (static_cast<double>(cell % na) + 0.5) * o.alpha_bin_rad;
+    double rho = -rho_off + (static_cast<double>(cell / na) + 0.5) * o.rho_bin_m;
     std::vector<int> support;
     LineFit fit;
     bool ok = false;
@@ -173,6 +192,7 @@ std::vector<LineFit> ExtractLines(const std::vector<Footprint>& fp, const std::v
     fit.support = support;
     lines.push_back(std::move(fit));
   }
+  for (size_t t : touched) acc[t] = 0;  // the accumulator is all zero between calls
   std::stable_sort(lines.begin(), lines.end(), [](const LineFit& a, const LineFit& b) {
     return a.support.size() > b.support.size();
   });

@@ -91,20 +91,30 @@ BENCHMARK(BM_CirclingFast)
     ->Iterations(1600);
 
 // Arc-Hough line extraction on the same windows, all readings usable.
+// Arg 1: one LineExtractor for all windows, as the front end keeps it (its
+// buffers are reused); Arg 0: ExtractLines, fresh buffers per window.
 void BM_ExtractLines(benchmark::State& state) {
   const auto& windows = Windows();
   const LineExtractorOptions o;
+  LineExtractor extractor(o);
+  const bool reuse = state.range(0) != 0;
   size_t w = 0, lines = 0;
   for (auto _ : state) {
     const std::vector<bool> usable(windows[w].size(), true);
-    const std::vector<LineFit> l = ExtractLines(windows[w], usable, o);
+    const std::vector<LineFit> l =
+        reuse ? extractor.Extract(windows[w], usable) : ExtractLines(windows[w], usable, o);
     lines += l.size();
     benchmark::DoNotOptimize(l.data());
     w = (w + 1) % windows.size();
   }
   state.counters["lines"] = benchmark::Counter(lines, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_ExtractLines)->Unit(benchmark::kMicrosecond)->Iterations(320);
+BENCHMARK(BM_ExtractLines)
+    ->ArgName("reuse")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(320);
 
 }  // namespace
 }  // namespace salient

@@ -77,5 +77,41 @@ TEST(LineExtractorTest, FindsWallPassedAlongAndIgnoresCorners) {
   EXPECT_TRUE(ExtractLines(fp, std::vector<bool>(fp.size(), false), {}).empty());
 }
 
+// One LineExtractor reused over windows of different extents (its
+// accumulator grows and must be left all zero) returns exactly what a fresh
+// ExtractLines returns for each window, in particular after a window whose
+// lines were taken.
+TEST(LineExtractorTest, ReusedExtractorEqualsFreshOne) {
+  const SonarRing ring = SonarRing::Pioneer3DX();
+  Rng rng(8);
+  LineExtractor reused(LineExtractorOptions{});
+  int total_lines = 0;
+  for (int w = 0; w < 40; ++w) {
+    synth::World world;
+    const double side = rng.Uniform(0.6, 2.5);
+    world.walls.push_back({{-2.0, side}, {8.0, side}});
+    if (rng.Bernoulli(0.5)) world.walls.push_back({{-2.0, -side}, {8.0, -side}});
+    if (rng.Bernoulli(0.5)) world.points.push_back({rng.Uniform(0, 3), rng.Uniform(-1, 1)});
+    const Vec2 start(rng.Uniform(-3, 3), 0.0);
+    const std::vector<Pose2> poses =
+        synth::Line(start, start + Vec2(rng.Uniform(1.0, 4.0), 0.0), 8 + w % 15);
+    const std::vector<Footprint> fp = synth::Window(world, ring, poses, &rng, 0.01, 0.01);
+    std::vector<bool> usable(fp.size(), true);
+    for (size_t i = 0; i < usable.size(); ++i) usable[i] = !rng.Bernoulli(0.1);
+    const std::vector<LineFit> a = ExtractLines(fp, usable, {});
+    const std::vector<LineFit> b = reused.Extract(fp, usable);
+    ASSERT_EQ(a.size(), b.size()) << "window " << w;
+    for (size_t l = 0; l < a.size(); ++l) {
+      EXPECT_EQ(a[l].support, b[l].support);
+      EXPECT_EQ(a[l].rho_m, b[l].rho_m);
+      EXPECT_EQ(a[l].alpha_rad, b[l].alpha_rad);
+      EXPECT_EQ(a[l].end_a, b[l].end_a);
+      EXPECT_EQ(a[l].end_b, b[l].end_b);
+    }
+    total_lines += static_cast<int>(a.size());
+  }
+  EXPECT_GT(total_lines, 40);
+}
+
 }  // namespace
 }  // namespace salient

@@ -100,6 +100,7 @@ class FeatureExtractor {
   std::vector<int> active_;
   std::deque<Scan> window_;
   CirclingFast circling_;
+  LineExtractor lines_;  // options_.lines as completed by the constructor
   long long scans_seen_ = 0;
 };
 

@@ -67,9 +67,33 @@ struct LineFit {
 // Σ = J diag(σ²/N, var α) Jᵀ, J = [[1, c·n'(α)], [0, 1]]. Requires N ≥ 3.
 LineFit FitLine(const std::vector<Vec2>& points, double sigma_floor_m);
 
-// Returns the line features found among footprints[i] with usable[i] true
-// (usable.size() == footprints.size()); each reading supports at most one
-// line. Ordered by decreasing support.
+// The Hough line extractor with its buffers kept between calls (the front
+// end runs it on every scan): the α cells' normals are computed once, and the
+// accumulator, stored ρ-major so that one reading's votes over consecutive α
+// cells fall on neighbouring cells, is cleared cell by cell after each call
+// instead of being allocated and zeroed. Not thread-safe; one per thread.
+class LineExtractor {
+ public:
+  explicit LineExtractor(const LineExtractorOptions& options);
+
+  // Returns the line features found among footprints[i] with usable[i] true
+  // (usable.size() == footprints.size()); each reading supports at most one
+  // line. Ordered by decreasing support; ties between equal peaks go to the
+  // smaller (α cell, ρ cell) in that order.
+  std::vector<LineFit> Extract(const std::vector<Footprint>& footprints,
+                               const std::vector<bool>& usable);
+
+  const LineExtractorOptions& options() const { return options_; }
+
+ private:
+  LineExtractorOptions options_;
+  int num_alpha_cells_ = 0;
+  std::vector<Vec2> cell_normal_;  // per α cell, at its centre
+  std::vector<int> votes_;         // [ρ cell][α cell]; all zero between calls
+  std::vector<size_t> touched_;    // indices into votes_ that received a vote
+};
+
+// LineExtractor(options).Extract(footprints, usable).
 std::vector<LineFit> ExtractLines(const std::vector<Footprint>& footprints,
                                   const std::vector<bool>& usable,
                                   const LineExtractorOptions& options);
