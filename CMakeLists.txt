@@ -62,6 +62,12 @@ if(TARGET salient_world)
 endif()
 target_include_directories(salient_mapping SYSTEM INTERFACE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(salient_geometry INTERFACE SALIENT_VERSION="${PROJECT_VERSION}")
+# Circling's SIMD paths repeat the scalar double arithmetic lane by lane and
+# must give the same bits: no multiply-add contraction there, whatever the
+# compiler's default (GCC contracts inside its AVX-512 functions, clang
+# within expressions).
+set_source_files_properties("${CMAKE_SOURCE_DIR}/src/features/circling.cc" PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off")
 
 # The aggregate library every consumer links.
 add_library(salient_all INTERFACE)
