@@ -118,6 +118,27 @@ std::vector<Footprint> RandomWindow(const SonarRing& ring, Rng* rng) {
   return fp;
 }
 
+// Expects the same circles (pair, segment, support, confirmers) in the same
+// order, with centre coordinates and radii within `tolerance` (0: the same
+// doubles).
+void ExpectSameCircles(const CircleCloud& want, const CircleCloud& got, double tolerance,
+                       int window) {
+  ASSERT_EQ(want.circles.size(), got.circles.size()) << "window " << window;
+  EXPECT_EQ(want.confirmers, got.confirmers) << "window " << window;
+  for (size_t c = 0; c < want.circles.size(); ++c) {
+    const CircleHypothesis& a = want.circles[c];
+    const CircleHypothesis& b = got.circles[c];
+    EXPECT_EQ(a.first, b.first);
+    EXPECT_EQ(a.second, b.second);
+    EXPECT_EQ(a.segment, b.segment);
+    EXPECT_EQ(a.support, b.support);
+    EXPECT_EQ(a.confirm_begin, b.confirm_begin);
+    EXPECT_NEAR(a.radius_m, b.radius_m, tolerance) << "window " << window << " circle " << c;
+    EXPECT_NEAR(a.center.x(), b.center.x(), tolerance) << "window " << window << " circle " << c;
+    EXPECT_NEAR(a.center.y(), b.center.y(), tolerance) << "window " << window << " circle " << c;
+  }
+}
+
 // Checks CirclingFast (capped at `simd`) against the reference on
 // `num_windows` random windows; returns false when the CPU lacks `simd`.
 bool CheckRandomWindows(const CirclingOptions& o, CirclingSimd simd, int num_windows,
@@ -129,21 +150,7 @@ bool CheckRandomWindows(const CirclingOptions& o, CirclingSimd simd, int num_win
   for (int w = 0; w < num_windows; ++w) {
     const std::vector<Footprint> fp = RandomWindow(ring, &rng);
     const CircleCloud ref = CirclingReference(fp, o);
-    const CircleCloud got = fast.Run(fp);
-    EXPECT_EQ(ref.circles.size(), got.circles.size()) << "window " << w;
-    EXPECT_EQ(ref.confirmers, got.confirmers) << "window " << w;
-    if (ref.circles.size() != got.circles.size()) continue;
-    for (size_t c = 0; c < ref.circles.size(); ++c) {
-      const CircleHypothesis& a = ref.circles[c];
-      const CircleHypothesis& b = got.circles[c];
-      EXPECT_EQ(a.first, b.first);
-      EXPECT_EQ(a.second, b.second);
-      EXPECT_EQ(a.segment, b.segment);
-      EXPECT_EQ(a.support, b.support);
-      EXPECT_EQ(a.confirm_begin, b.confirm_begin);
-      EXPECT_NEAR(a.radius_m, b.radius_m, 1e-9);
-      EXPECT_NEAR((a.center - b.center).norm(), 0.0, 1e-9);
-    }
+    ExpectSameCircles(ref, fast.Run(fp), 1e-9, w);
     *total_circles += static_cast<int>(ref.circles.size());
     *windows_with_circles += ref.circles.empty() ? 0 : 1;
   }
@@ -195,21 +202,7 @@ TEST(CirclingTest, SimdLevelsAgreeToTheBit) {
     const CircleCloud base = sse2.Run(fp);
     circles += static_cast<int>(base.circles.size());
     for (CirclingFast& f : others) {
-      const CircleCloud got = f.Run(fp);
-      ASSERT_EQ(base.circles.size(), got.circles.size()) << "window " << w;
-      EXPECT_EQ(base.confirmers, got.confirmers) << "window " << w;
-      for (size_t c = 0; c < base.circles.size(); ++c) {
-        const CircleHypothesis& a = base.circles[c];
-        const CircleHypothesis& b = got.circles[c];
-        EXPECT_EQ(a.first, b.first);
-        EXPECT_EQ(a.second, b.second);
-        EXPECT_EQ(a.segment, b.segment);
-        EXPECT_EQ(a.support, b.support);
-        EXPECT_EQ(a.confirm_begin, b.confirm_begin);
-        EXPECT_EQ(a.radius_m, b.radius_m) << "window " << w << " circle " << c;
-        EXPECT_EQ(a.center.x(), b.center.x()) << "window " << w << " circle " << c;
-        EXPECT_EQ(a.center.y(), b.center.y()) << "window " << w << " circle " << c;
-      }
+      ExpectSameCircles(base, f.Run(fp), /*tolerance=*/0.0, w);
     }
   }
   EXPECT_GT(circles, 500);
