@@ -239,12 +239,11 @@ __attribute__((target("avx512f"))) inline __m512 Rows4(const float* pair_f, int 
 // Stage1Avx for all rows (footprints a < np, row a's overlapping b being
 // overlap[overlap_begin[a], overlap_begin[a + 1])), sixteen pairs at a
 // time, for beams of at most four segments (directions from dir4, NaN
-// padding passes nothing): the same tests lane by lane, with FMA
-// contractions that only make the float forms more accurate, far inside the
-// margins. Writes the passing pairs ordered by (a, b): positions in overlap
-// (pairs), a (rows), b (cols) and the segments whose window test passed
-// (segs, bit s); returns their count. The outputs need room for 16 entries
-// past the count.
+// padding passes nothing): the same float operations lane by lane (this
+// file is built with -ffp-contract=off), so the same pairs pass. Writes the
+// passing pairs ordered by (a, b): positions in overlap (pairs), a (rows), b
+// (cols) and the segments whose window test passed (segs, bit s); returns
+// their count. The outputs need room for 16 entries past the count.
 __attribute__((target("avx512f,popcnt"))) int Stage1Avx512(
     const Stage1Row& r, const float* pair_f, int floats, const float* dir4, const int* overlap,
     const int* overlap_begin, int np, int* pairs, int* rows, int* cols, int* segs) {
@@ -411,8 +410,9 @@ __attribute__((target("avx"))) int ExactPairsAvx(const double* rec, const int* c
 }
 
 // Arithmetic of ExactLanesAvx512 that the compiler may not contract into
-// FMA (the opaque rounding-mode forms), so that each lane computes exactly
-// the IEEE operations of ProcessPair.
+// FMA (the opaque rounding-mode forms; a guard besides the file's
+// -ffp-contract=off), so that each lane computes exactly the IEEE operations
+// of ProcessPair.
 __attribute__((target("avx512f"))) inline __m512d Mul(__m512d a, __m512d b) {
   return _mm512_mul_round_pd(a, b, _MM_FROUND_CUR_DIRECTION);
 }
