@@ -1357,8 +1357,11 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   // the reference order (first, second, segment) and confirmers ascending.
   CircleCloud out;
   num_cand_ = 0;
+  // AVX or AVX-512 with beams of at most four segments: the pair stage runs
+  // over all rows at once and the exact tests are vectorised.
+  const bool vector_path = avx_ && eq5_pretest_;
 #if defined(SALIENT_CIRCLING_AVX)
-  if (avx_ && eq5_pretest_) {  // all rows at once
+  if (vector_path) {
     const Stage1Row r = MakeStage1Row(options_, coord_tol_);
     num_cand_ = avx512_ ? Stage1Avx512(r, pair_f_.data(), kPairFloats, dir4_.data(),
                                        overlap_.data(), overlap_begin_.data(), np, cand_pos_.data(),
@@ -1368,7 +1371,7 @@ CircleCloud CirclingFast::Run(const std::vector<Footprint>& fp) {
   } else
 #endif
     for (int a = 0; a < np; ++a) PairStage1(a);
-  if (avx_ && eq5_pretest_) {
+  if (vector_path) {
     ExactPairs();
   } else {
     FilterEq5();

@@ -346,15 +346,15 @@ void CheckDxfHazards(const std::string& path) {
 
   int newlines = 0;  // newlines consumed so far; the next chunk starts on line newlines + 1
   char chunk[DL_DXF_MAXLINE];
-  // getStrippedLine: returns false at end of file; `s` keeps its value when
+  // getStrippedLine: returns false at end of file; `*s` keeps its value when
   // fgets gives nothing or a chunk that starts with NUL.
-  auto next = [&](std::string& s, bool strip_space, int& first_line) {
+  auto next = [&](std::string* s, bool strip_space, int* first_line) {
     if (std::feof(fp.get())) return false;
-    first_line = newlines + 1;
+    *first_line = newlines + 1;
     const char* line = std::fgets(chunk, sizeof chunk, fp.get());
     // A read error (a directory, say) never sets EOF: dxflib would loop.
     if (line == nullptr && std::ferror(fp.get())) {
-      throw InputError(path, first_line, "", "cannot read the DXF file");
+      throw InputError(path, *first_line, "", "cannot read the DXF file");
     }
     if (line == nullptr || line[0] == '\0') return true;
     std::string text(line);
@@ -364,21 +364,18 @@ void CheckDxfHazards(const std::string& path) {
     };
     while (!text.empty() && strippable(text.back())) text.pop_back();
     if (strip_space) text.erase(0, text.find_first_not_of(" \t"));
-    s = text;
+    *s = text;
     return true;
-  };
-  auto refuse = [&](int line, const std::string& key, const std::string& what) {
-    throw InputError(path, line, key, what);
   };
 
   std::string code_text, value, object;
   int code_line = 0, value_line = 0;
   do {
-    if (!next(code_text, true, code_line) || !next(value, false, value_line)) continue;
+    if (!next(&code_text, true, &code_line) || !next(&value, false, &value_line)) continue;
     const int code = static_cast<int>(std::strtol(code_text.c_str(), nullptr, 10));
     if (code == 999 && value.rfind("dxflib", 0) == 0 && value.size() < 7) {
-      refuse(value_line, "group 999",
-             "expected 'dxflib <version>' in a dxflib comment, got '" + value + "'");
+      throw InputError(path, value_line, "group 999",
+                       "expected 'dxflib <version>' in a dxflib comment, got '" + value + "'");
     }
     if (code == 0 || code == 9) {
       object = value;
@@ -391,9 +388,9 @@ void CheckDxfHazards(const std::string& path) {
     if (!count) continue;
     const int n = static_cast<int>(std::strtol(value.c_str(), nullptr, 10));  // DL_Dxf::toInt
     if (n > bytes) {
-      refuse(value_line, object + " group " + std::to_string(code),
-             "expected a count of at most the file size (" + std::to_string(bytes) + "), got '" +
-                 value + "'");
+      throw InputError(path, value_line, object + " group " + std::to_string(code),
+                       "expected a count of at most the file size (" + std::to_string(bytes) +
+                           "), got '" + value + "'");
     }
   } while (!std::feof(fp.get()));
 }
