@@ -294,6 +294,13 @@ int EkfSlam::AddPoint(const Vec2& z, const Mat2& R, int id, double t) {
   return Append(y, Yv, M, LandmarkKind::kPoint, id, t);
 }
 
+int EkfSlam::AddSurveyedPoint(const Vec2& position, const Mat2& covariance, int id, double t) {
+  const int l =
+      Append(position, Eigen::MatrixXd::Zero(2, 3), covariance, LandmarkKind::kPoint, id, t);
+  landmarks_[l].num_observations = 0;
+  return l;
+}
+
 int EkfSlam::AddLine(const Vec4& z, const Mat4& R, int id, double t) {
   Mat43 Yv;
   Mat4 Yz;

@@ -71,10 +71,12 @@ std::string LandmarkMapToJson(const LandmarkMap& map) {
   j["frame"] = "plan";
   j["points"] = json::array();
   for (const PointLandmark& p : map.points) {
-    j["points"].push_back({{"id", p.id},
-                           {"position", {p.position.x(), p.position.y()}},
-                           {"covariance", Matrix(p.covariance)},
-                           {"num_observations", p.num_observations}});
+    json point = {{"id", p.id},
+                  {"position", {p.position.x(), p.position.y()}},
+                  {"covariance", Matrix(p.covariance)},
+                  {"num_observations", p.num_observations}};
+    if (p.surveyed) point["surveyed"] = true;
+    j["points"].push_back(point);
   }
   j["lines"] = json::array();
   for (const LineLandmark& l : map.lines) {
@@ -109,6 +111,10 @@ LandmarkMap ParseLandmarkMapJson(const std::string& text, const std::string& nam
     p.position = r.Point(r.Get(pts[i], "position", k), k + ".position");
     p.covariance = r.Mat(r.Get(pts[i], "covariance", k), 2, k + ".covariance");
     p.num_observations = r.Int(r.Get(pts[i], "num_observations", k), k + ".num_observations");
+    if (pts[i].contains("surveyed")) {
+      if (!pts[i]["surveyed"].is_boolean()) r.Fail(k + ".surveyed", "expected true or false");
+      p.surveyed = pts[i]["surveyed"].get<bool>();
+    }
     map.points.push_back(p);
   }
   const json& lines = r.Get(j, "lines", "");

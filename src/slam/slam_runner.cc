@@ -76,6 +76,14 @@ void SlamRunner::Start(const Pose2& pose) {
   result_ = SlamResult{};
 }
 
+void SlamRunner::AddSurveyedPoints(double t) {
+  for (const SurveyedPoint& p : options_.surveyed_points) {
+    const int l = ekf_.AddSurveyedPoint(p.position, p.covariance, -1, t);
+    ekf_.SetConfirmed(l, true);
+    source_ids_.emplace_back();
+  }
+}
+
 void SlamRunner::Predict(const Pose2& delta, const Mat3& Q) {
   const auto t0 = Clock::now();
   ekf_.Predict(delta, Q);
@@ -399,6 +407,7 @@ SlamResult SlamRunner::Run(const ExplorationLog& log, const FrontEnd& front_end,
       }
   }
   Start(start);
+  if (start_known) AddSurveyedPoints(log.records.empty() ? 0.0 : RecordTime(log.records.front()));
   std::optional<Pose2> prev_odom;  // last odom-pose record (odometry frame)
   if (start_known) prev_odom = Pose2{};
   Pose2 dead;  // dead-reckoned pose in the odometry frame (origin = start)

@@ -219,7 +219,24 @@ std::vector<TextCase> LandmarkCases() {
            "num_observations": 3}], "lines": []})",
        {"bad.json", "points[0].covariance", "symmetric"}},
       {"MissingLines", R"({"version": 1, "points": [)" + pt + "]}", {"bad.json", "lines"}},
+      {"SurveyedNotBool",
+       R"({"version": 1, "points": [{"id": 1, "position": [1, 2], "covariance": [[1, 0], [0, 1]],
+           "num_observations": 0, "surveyed": 1}], "lines": []})",
+       {"bad.json", "points[0].surveyed", "true or false"}},
   };
+}
+
+TEST(LandmarkMapJson, SurveyedFlagRoundTripsAndIsOptional) {
+  LandmarkMap map;
+  map.points.resize(2);
+  map.points[1].surveyed = true;
+  const std::string text = LandmarkMapToJson(map);
+  const LandmarkMap back = ParseLandmarkMapJson(text, "m.json");
+  ASSERT_EQ(back.points.size(), 2u);
+  EXPECT_FALSE(back.points[0].surveyed);
+  EXPECT_TRUE(back.points[1].surveyed);
+  // Written only when true: an ordinary map's file is unchanged.
+  EXPECT_EQ(text.find("surveyed"), text.rfind("surveyed"));
 }
 
 class MalformedLandmarkMap : public testing::TestWithParam<TextCase> {};

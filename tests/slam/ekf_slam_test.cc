@@ -120,6 +120,32 @@ TEST(EkfSlam, AugmentationFollowsEq9) {
   EXPECT_EQ(ekf.landmark(l).id, 7);
 }
 
+// A surveyed landmark enters with its own covariance and no correlation with
+// the robot; one range–bearing update with it is the textbook EKF update of
+// the pose with the landmark's uncertainty in the innovation covariance.
+TEST(EkfSlam, SurveyedPointIsUncorrelatedAndUpdatesThePoseHandChecked) {
+  EkfSlam ekf({});
+  const Mat3 P0 = Eigen::Vector3d(0.04, 0.09, 0.01).asDiagonal();
+  ekf.Reset({0.0, 0.0, 0.0}, P0);
+  const Mat2 Pl = Eigen::Vector2d(0.0004, 0.0001).asDiagonal();
+  const int l = ekf.AddSurveyedPoint(Vec2(2.0, 0.0), Pl, -1, 0.0);
+  EXPECT_EQ(ekf.landmark(l).num_observations, 0);
+  const Eigen::MatrixXd P = ekf.Covariance();
+  EXPECT_TRUE(P.block(3, 3, 2, 2).isApprox(Pl, 1e-15));
+  EXPECT_EQ(P.block(3, 0, 2, 3).cwiseAbs().maxCoeff(), 0.0);
+  // z = (2, 0) from (0, 0, 0): H_p = [−1 0 0; 0 −1/2 −1], H_l = [1 0; 0 1/2].
+  Mat23 Hp;
+  Hp << -1, 0, 0, 0, -0.5, -1;
+  Mat2 Hl;
+  Hl << 1, 0, 0, 0.5;
+  const Mat2 S = Hp * P0 * Hp.transpose() + Hl * Pl * Hl.transpose() + Rrb();
+  const Mat3 expect = P0 - P0 * Hp.transpose() * S.inverse() * Hp * P0;
+  const UpdateResult u = ekf.Update({{l, Vec2(2.0, 0.0), Rrb()}});
+  ASSERT_TRUE(u.applied);
+  EXPECT_LT((ekf.pose_covariance() - expect).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(ekf.pose_covariance().determinant(), 0.5 * P0.determinant());
+}
+
 // The hand-checked small case: a straight drive past two known landmarks
 // with noise-free observations keeps the exact state; the covariance equals
 // a dense textbook EKF's to rounding.

@@ -293,6 +293,39 @@ TEST(SlamRunner, ExplorationLogLandmarkPathHandChecked) {
   EXPECT_NEAR(r.odom.back().pose.x, 2.0, 1e-12);
 }
 
+// Surveyed points are in the map from the start, confirmed, and a sighting
+// of one corrects a pose that odometry got wrong (an unknown landmark would
+// only be mapped at the wrong place). The landmark lies almost straight
+// ahead, so its range measures the odometry's error along x.
+TEST(SlamRunner, SurveyedPointCorrectsThePoseOnFirstSighting) {
+  ExplorationLog log;
+  log.header.start_in_plan = Pose2{0.0, 0.0, 0.0};
+  const Vec2 A(3.0, 0.2);
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.5 * k;
+    const Pose2 truth{0.1 * k, 0.0, 0.0};
+    const Pose2 odom{0.1 * k + 0.01 * k, 0.0, 0.0};  // odometry overshoots 10 %
+    log.records.push_back(OdometryPoseRecord{t, odom});
+    log.records.push_back(TruthRecord{t, truth});
+    if (k == 10) {
+      const Vec2 z = RangeBearing(truth, A);
+      log.records.push_back(LandmarkRecord{t, -1, z.x(), z.y()});
+    }
+  }
+  SlamRunnerOptions o;
+  o.odometry.variance_per_m = 0.01;  // σ ≈ 0.1 m after 1 m: the 0.1 m error is in the gate
+  SlamRunnerOptions without_options = o;
+  o.surveyed_points.push_back({A, 1e-6 * Mat2::Identity()});
+  const SlamResult with = SlamRunner(o).Run(log);
+  const SlamResult without = SlamRunner(without_options).Run(log);
+  ASSERT_EQ(with.map.points.size(), 1u);
+  EXPECT_LT((with.map.points[0].position - A).norm(), 1e-3);
+  EXPECT_EQ(with.new_landmarks, 0);
+  EXPECT_NEAR(without.slam.back().pose.x, 1.1, 1e-9);             // dead reckoning
+  EXPECT_LT(std::abs(with.slam.back().pose.x - 1.0), 0.4 * 0.1);  // error cut by > 60 %
+  EXPECT_LT(with.steps.back().det_Pvv, without.steps.back().det_Pvv);
+}
+
 // A face seen from across a wall is not the wall's other face: a line
 // landmark first seen from below (y = 1, seen from y = 0) and then a parallel
 // line 0.45 m behind it seen from above (y = 1.45, from y = 2). With the

@@ -109,6 +109,11 @@ class EkfSlam {
   // Eqs. (8)–(10): appends a point landmark observed at z = (range, bearing)
   // with covariance R. Returns its landmark index.
   int AddPoint(const Vec2& z, const Mat2& R, int id, double t);
+  // Appends a point landmark whose plan-frame position is known a priori
+  // (surveyed): mean `position`, covariance `covariance`, uncorrelated with
+  // the robot and the map (the survey does not depend on the run). Returns
+  // its landmark index. The landmark counts 0 observations.
+  int AddSurveyedPoint(const Vec2& position, const Mat2& covariance, int id, double t);
   // Appends a line landmark observed as z = (rho, alpha, t_a, t_b) (see
   // InverseLineObservation) with covariance R (4×4). Returns its index.
   int AddLine(const Vec4& z, const Mat4& R, int id, double t);

@@ -4,10 +4,9 @@
 #ifndef SALIENT_SLAM_LANDMARK_MAP_H_
 #define SALIENT_SLAM_LANDMARK_MAP_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "salient/geometry/pose2.h"
 
@@ -18,6 +17,10 @@ struct PointLandmark {
   Vec2 position = Vec2::Zero();
   Mat2 covariance = Mat2::Identity();
   int num_observations = 0;
+  // Known before the run (a cylinder placed and measured by the integrator,
+  // SlamRunnerOptions::surveyed_points): the robot can use it the first time
+  // it sees it. JSON key "surveyed", written only when true.
+  bool surveyed = false;
 };
 
 struct LineLandmark {

@@ -33,8 +33,21 @@
 
 namespace salient {
 
+// A point landmark whose plan-frame position is known before the run (a
+// cylinder placed and measured by the integrator): it enters the map at the
+// start, confirmed, with this covariance, and is associated like any other
+// point landmark.
+struct SurveyedPoint {
+  Vec2 position = Vec2::Zero();
+  Mat2 covariance = Mat2::Identity();
+};
+
 struct SlamRunnerOptions {
   EkfSlamOptions ekf;
+  // Landmarks known before the run (plan frame). Used only when the filter
+  // runs in the plan frame (the log header has `start`); empty by default:
+  // the paper's SLAM knows nothing of the world.
+  std::vector<SurveyedPoint> surveyed_points;
   AssociationOptions association;
   TentativeOptions tentative;
   // wheel_base_m is taken from the log header. Default k = 3e-6 m²/m per
@@ -160,6 +173,8 @@ class SlamRunner {
 
  private:
   void Start(const Pose2& pose);
+  // Puts options_.surveyed_points into the map (first sighting time t).
+  void AddSurveyedPoints(double t);
   void Predict(const Pose2& delta, const Mat3& Q);
   // One measurement step with point (range, bearing) and line observations.
   void Observe(double t, const std::vector<PointObservation>& points,
