@@ -32,6 +32,7 @@ struct VerifyArgs {
   uint64_t first_seed = 1;
   int threads = 0;
   double duration_s = 0.0;
+  double surveyed_sigma_m = PlacementOptions{}.prior_sigma_m;
 };
 
 }  // namespace
@@ -96,6 +97,11 @@ void AddVerifyCommand(CLI::App& app) {
   cmd->add_option("--first-seed", a->first_seed, "First seed")->capture_default_str();
   cmd->add_option("-j,--threads", a->threads, "Worker threads (0 = all cores)");
   cmd->add_option("--duration", a->duration_s, "Limit runs to this many seconds");
+  cmd->add_option("--surveyed-sigma", a->surveyed_sigma_m,
+                  "Placement sigma (m) of the cylinders, given to SLAM as surveyed landmarks; 0 = "
+                  "unknown landmarks")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->callback([a]() {
     SurveyResult r;
@@ -109,6 +115,7 @@ void AddVerifyCommand(CLI::App& app) {
     vo.first_seed = a->first_seed;
     vo.threads = a->threads;
     vo.simulator.duration_s = a->duration_s;
+    vo.surveyed_cylinder_sigma_m = a->surveyed_sigma_m;
     Progress progress(Globals().quiet);
     vo.progress = [&progress](int done, int total) {
       progress.Update("verification", static_cast<double>(done) / total);

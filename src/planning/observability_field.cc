@@ -277,18 +277,21 @@ cv::Mat OperatingArea(const FloorPlan& plan, const FieldGrid& grid, double robot
 }
 
 ObservabilityField::ObservabilityField(const Scene& scene, const LandmarkMap& landmarks,
-                                       const ObservabilityOptions& options)
+                                       const ObservabilityOptions& options,
+                                       const std::vector<RunPoseSample>& run)
     : options_(options), landmarks_(landmarks) {
   const FloorPlan& plan = scene.plan();
   grid_ = PlanFieldGrid(plan, options.resolution_m, options.padding_m);
   const double radius = options.robot_radius_m > 0.0 ? options.robot_radius_m : plan.RobotRadius();
   operating_area_ = OperatingArea(plan, grid_, radius);
   Compute(scene);
+  RasterizeRun(run);
 }
 
 ObservabilityField::ObservabilityField(const Scene& scene, const LandmarkMap& landmarks,
                                        const FieldGrid& grid, const cv::Mat& operating_area,
-                                       const ObservabilityOptions& options)
+                                       const ObservabilityOptions& options,
+                                       const std::vector<RunPoseSample>& run)
     : grid_(grid), options_(options), landmarks_(landmarks) {
   if (operating_area.rows != grid.rows || operating_area.cols != grid.cols ||
       operating_area.type() != CV_8U) {
@@ -297,6 +300,51 @@ ObservabilityField::ObservabilityField(const Scene& scene, const LandmarkMap& la
   operating_area_ = cv::Mat(grid.rows, grid.cols, CV_8U);
   cv::compare(operating_area, 0, operating_area_, cv::CMP_NE);
   Compute(scene);
+  RasterizeRun(run);
+}
+
+void ObservabilityField::RasterizeRun(const std::vector<RunPoseSample>& run) {
+  const int n = grid_.size();
+  run_near_.assign(n, 0);
+  run_information_.assign(n, PoseInformation{});
+  if (run.empty()) return;
+  if (!(options_.run_radius_m >= 0.0)) throw InputError("observability: expected run_radius >= 0");
+  // Per cell the largest-det covariance of the path within run_radius_m.
+  std::vector<double> best_det(n, -1.0);
+  std::vector<Mat3> best(n, Mat3::Zero());
+  const double res = grid_.resolution_m;
+  const double radius = options_.run_radius_m;
+  const int reach = static_cast<int>(std::ceil(radius / res));
+  auto visit = [&](const Vec2& p, const Mat3& P) {
+    const double det = P.determinant();
+    if (!std::isfinite(det) || !(det > 0.0)) return;
+    int r, c;
+    if (!grid_.CellOf(p, &r, &c)) return;
+    for (int rr = std::max(0, r - reach); rr <= std::min(grid_.rows - 1, r + reach); ++rr) {
+      for (int cc = std::max(0, c - reach); cc <= std::min(grid_.cols - 1, c + reach); ++cc) {
+        const int idx = grid_.Index(rr, cc);
+        if (!area_[idx] || (grid_.CellCenter(rr, cc) - p).norm() > radius) continue;
+        if (det > best_det[idx]) best_det[idx] = det, best[idx] = P;
+      }
+    }
+  };
+  // Walked in steps of resolution/2, the covariance interpolated linearly.
+  for (size_t i = 0; i + 1 < run.size(); ++i) {
+    const Vec2 p0 = run[i].pose.translation(), p1 = run[i + 1].pose.translation();
+    const int steps = std::max(1, static_cast<int>(std::ceil((p1 - p0).norm() / (0.5 * res))));
+    for (int s = 0; s < steps; ++s) {
+      const double f = static_cast<double>(s) / steps;
+      visit(p0 + f * (p1 - p0),
+            run[i].covariance + f * (run[i + 1].covariance - run[i].covariance));
+    }
+  }
+  visit(run.back().pose.translation(), run.back().covariance);
+  for (int i = 0; i < n; ++i) {
+    if (best_det[i] <= 0.0) continue;
+    const Mat3 S = 0.5 * (best[i] + best[i].transpose());
+    run_near_[i] = 1;
+    run_information_[i] = PoseInformation::FromMatrix(S.ldlt().solve(Mat3::Identity()));
+  }
 }
 
 void ObservabilityField::Compute(const Scene& scene) {
@@ -323,6 +371,7 @@ void ObservabilityField::Compute(const Scene& scene) {
     }
   }
   information_.assign(n, PoseInformation{});
+  surveyed_information_.assign(n, PoseInformation{});
   usable_count_.assign(n, 0);
   footprints_.clear();
 
@@ -367,6 +416,7 @@ void ObservabilityField::Compute(const Scene& scene) {
         if (dist > std::min(profile[b0], profile[b1])) continue;
         const PoseInformation J = PointLandmarkInformation(q, p, lm.covariance, R_point);
         information_[idx] += J;
+        if (lm.surveyed) surveyed_information_[idx] += J;
         ++usable_count_[idx];
         fp.cells.push_back(idx);
         fp.information.push_back(J);

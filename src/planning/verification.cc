@@ -9,10 +9,15 @@
 #include <thread>
 
 #include "salient/io/error.h"
+#include "salient/sim/random.h"
 #include "salient/world/plan_validation.h"
 
 namespace salient {
 namespace {
+
+// Rng::Stream ids of the placement errors (cylinder i uses this + i); the
+// simulator uses streams 1 and 2 of the same seed.
+constexpr uint64_t kPlacementErrorStream = 1000;
 
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -198,8 +203,13 @@ VerificationResult Verify(const FloorPlan& plan, const std::vector<VerificationA
                           const VerificationOptions& options) {
   assert(!arms.empty());
   const int seeds = std::max(1, options.num_seeds);
-  std::vector<FloorPlan> worlds;
-  for (const VerificationArm& a : arms) worlds.push_back(WithCylinders(plan, a.cylinders));
+  for (const VerificationArm& a : arms) {
+    if (!a.cylinders_per_seed.empty() && static_cast<int>(a.cylinders_per_seed.size()) < seeds) {
+      throw InputError("verification arm '" + a.name +
+                       "': " + std::to_string(a.cylinders_per_seed.size()) +
+                       " per-seed placements for " + std::to_string(seeds) + " seeds");
+    }
+  }
 
   VerificationResult result;
   result.curve_step_s = options.curve_step_s;
@@ -218,8 +228,25 @@ VerificationResult Verify(const FloorPlan& plan, const std::vector<VerificationA
       try {
         Simulator::Options sim = options.simulator;
         sim.seed = options.first_seed + s;
-        const ExplorationLog log = Simulator(sim).Run(worlds[a]);
-        const SlamResult slam = RunSonarSlam(log, options.pipeline);
+        const VerificationArm& arm = arms[a];
+        std::vector<Circle> placed =
+            arm.cylinders_per_seed.empty() ? arm.cylinders : arm.cylinders_per_seed[s];
+        PipelineOptions pipeline = options.pipeline;
+        const double sigma = options.surveyed_cylinder_sigma_m;
+        if (sigma > 0.0) {
+          // The SLAM knows the planned centres; the world has them off by
+          // the placement error.
+          for (size_t i = 0; i < placed.size(); ++i) {
+            SurveyedPoint p;
+            p.position = placed[i].center;
+            p.covariance = sigma * sigma * Mat2::Identity();
+            pipeline.slam.surveyed_points.push_back(p);
+            Rng rng = Rng::Stream(sim.seed, kPlacementErrorStream + i);
+            placed[i].center += sigma * Vec2(rng.Normal(), rng.Normal());
+          }
+        }
+        const ExplorationLog log = Simulator(sim).Run(WithCylinders(plan, placed));
+        const SlamResult slam = RunSonarSlam(log, pipeline);
         RunMetrics m = MetricsOf(slam, options.curve_step_s, options.divergence_ate_m);
         m.seed = sim.seed;
         result.arms[a].runs[s] = std::move(m);

@@ -14,6 +14,8 @@ const char* ToString(WeakReason reason) {
       return "one_landmark";
     case WeakReason::kDegenerateGeometry:
       return "degenerate_geometry";
+    case WeakReason::kRunUncertain:
+      return "run_uncertain";
   }
   return "?";
 }
@@ -22,6 +24,11 @@ WeakReason WeakReasonOf(int usable_count) {
   if (usable_count <= 0) return WeakReason::kNoLandmark;
   if (usable_count == 1) return WeakReason::kOneLandmark;
   return WeakReason::kDegenerateGeometry;
+}
+
+WeakReason WeakReasonOf(const ObservabilityField& field, int index) {
+  if (field.PredictedAble(index)) return WeakReason::kRunUncertain;
+  return WeakReasonOf(field.UsableCount(index));
 }
 
 WeakAreaMap FindWeakAreas(const ObservabilityField& field, const WeakAreaOptions& options) {
@@ -63,7 +70,7 @@ WeakAreaMap FindWeakAreas(const ObservabilityField& field, const WeakAreaOptions
       sums[l - 1] += q;
       a.bbox.Extend(q - Vec2::Constant(0.5 * res));
       a.bbox.Extend(q + Vec2::Constant(0.5 * res));
-      ++a.reason_cells[static_cast<int>(WeakReasonOf(field.UsableCount(grid.Index(r, c))))];
+      ++a.reason_cells[static_cast<int>(WeakReasonOf(field, grid.Index(r, c)))];
     }
   }
   std::vector<int> relabel(n, 0);
@@ -73,7 +80,7 @@ WeakAreaMap FindWeakAreas(const ObservabilityField& field, const WeakAreaOptions
     a.area_m2 = a.cells * res * res;
     a.centroid = sums[i] / a.cells;
     int best = 0;
-    for (int k = 1; k < 3; ++k) {
+    for (int k = 1; k < kNumWeakReasons; ++k) {
       if (a.reason_cells[k] > a.reason_cells[best]) best = k;
     }
     a.reason = static_cast<WeakReason>(best);

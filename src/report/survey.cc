@@ -84,7 +84,11 @@ std::vector<Circle> Circles(const std::vector<Vec2>& positions, double radius) {
 void ComputeFieldAndPlacement(const SurveyOptions& options, SurveyResult* r,
                               const std::function<void()>& on_placement) {
   const Scene scene(r->plan);
-  const ObservabilityField field(scene, r->slam.map, options.field);
+  std::vector<RunPoseSample> run;
+  if (options.use_run_uncertainty) {
+    for (const SlamStep& s : r->slam.steps) run.push_back({s.pose, s.Pvv});
+  }
+  const ObservabilityField field(scene, r->slam.map, options.field, run);
   r->field_grid = field.grid();
   r->operating_area = field.operating_area();
   r->min_eigen_before = field.MinEigenRaster();
@@ -102,7 +106,11 @@ void ComputeFieldAndPlacement(const SurveyOptions& options, SurveyResult* r,
   r->optimized = options.target_fraction ? optimizer.OptimizeForFraction(*options.target_fraction)
                                          : optimizer.Optimize(options.k);
   const int k = static_cast<int>(r->optimized.positions.size());
-  r->random_baseline = optimizer.RandomPlacement(k, options.seed);
+  r->random_draws.clear();
+  for (int i = 0; i < std::max(1, options.verification_seeds); ++i) {
+    r->random_draws.push_back(optimizer.RandomPlacement(k, options.seed + i));
+  }
+  r->random_baseline = r->random_draws.front();
   r->centroid_baseline = optimizer.WeakAreaCentroids(r->weak.areas, k);
   double previous = r->optimized.before.slam_able_fraction;
   for (size_t i = 0; i < r->optimized.candidates.size(); ++i) {
@@ -128,9 +136,11 @@ void ComputeFieldAndPlacement(const SurveyOptions& options, SurveyResult* r,
       l.position = p;
       l.covariance =
           Mat2::Identity() * options.placement.prior_sigma_m * options.placement.prior_sigma_m;
+      l.surveyed = true;
       with.points.push_back(l);
     }
-    const ObservabilityField after(scene, with, r->field_grid, r->operating_area, options.field);
+    const ObservabilityField after(scene, with, r->field_grid, r->operating_area, options.field,
+                                   run);
     r->min_eigen_after = after.MinEigenRaster();
     r->slam_able_after_predicted = after.SlamAbleFraction();
   }
@@ -197,12 +207,16 @@ SurveyResult RunSurvey(const SurveyOptions& options) {
       {"optimized", Circles(r.optimized.positions, r.cylinder_radius_m)},
       {"random", Circles(r.random_baseline.positions, r.cylinder_radius_m)},
       {"weak-area centroids", Circles(r.centroid_baseline.positions, r.cylinder_radius_m)}};
+  for (const PlacementResult& draw : r.random_draws) {
+    arms[2].cylinders_per_seed.push_back(Circles(draw.positions, r.cylinder_radius_m));
+  }
   VerificationOptions vo;
   vo.num_seeds = options.verification_seeds;
   vo.first_seed = options.seed;
   vo.simulator = options.simulator;
   vo.pipeline = options.pipeline;
   vo.threads = options.threads;
+  vo.surveyed_cylinder_sigma_m = options.surveyed_cylinders ? options.placement.prior_sigma_m : 0.0;
   if (options.progress) {
     vo.progress = [&options](int done, int total) {
       options.progress("verification", static_cast<double>(done) / total);

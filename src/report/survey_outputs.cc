@@ -42,7 +42,8 @@ void WriteFieldOutputs(const std::string& dir, const SurveyResult& r) {
                      {"reason_cells",
                       {{"no landmark", a.reason_cells[0]},
                        {"one landmark", a.reason_cells[1]},
-                       {"degenerate geometry", a.reason_cells[2]}}}});
+                       {"degenerate geometry", a.reason_cells[2]},
+                       {"run uncertain", a.reason_cells[3]}}}});
   }
   WriteFileAtomic(dir + "/field/weak_areas.json",
                   nlohmann::json{{"grid", grid},

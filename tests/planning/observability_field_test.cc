@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "salient/io/error.h"
+#include "salient/planning/weak_areas.h"
 #include "salient/world/scene.h"
 #include "tests/testing/plans.h"
 
@@ -329,6 +330,92 @@ TEST(ObservabilityFieldTest, PlanLandmarksAreConvexCornersAndCylinders) {
   ASSERT_EQ(map.points.size(), 9u);
   EXPECT_TRUE(map.points.back().position.isApprox(Vec2(4.5, 3.0)));
   EXPECT_NEAR(map.points[0].covariance(0, 0), 9e-4, 1e-12);
+}
+
+// Three well-spread landmarks make the whole room SLAM-able by prediction;
+// a run along y = 2 with σ_xy = 0.3 m (outside the 0.1 m reference) makes the
+// cells within run_radius_m of its path weak, and only there; a surveyed
+// landmark close by repairs them when one update of P_run with it passes the
+// criterion, which is checked against the hand-formed sum.
+TEST(ObservabilityFieldTest, RunTestMarksCellsNearAnUncertainPath) {
+  const FloorPlan plan = Room(6.0, 4.0);
+  const Scene scene(plan);
+  LandmarkMap map;
+  for (const Vec2& p : {Vec2(1.0, 1.0), Vec2(5.0, 1.2), Vec2(3.0, 3.4)}) {
+    PointLandmark l;
+    l.position = p;
+    l.covariance = 0.02 * 0.02 * Mat2::Identity();
+    map.points.push_back(l);
+  }
+  ObservabilityOptions o = FastOptions(0.1);
+  o.max_range_m = 8.0;
+  o.run_radius_m = 0.3;
+  const Mat3 P_run = Eigen::Vector3d(0.3 * 0.3, 0.3 * 0.3, 0.03 * 0.03).asDiagonal();
+  std::vector<RunPoseSample> run;
+  for (double x = 1.0; x <= 5.0 + 1e-9; x += 0.5) run.push_back({Pose2{x, 2.0, 0.0}, P_run});
+
+  const ObservabilityField predicted(scene, map, o);
+  const ObservabilityField with_run(scene, map, o, run);
+  const FieldGrid& g = with_run.grid();
+  int near = 0, far = 0;
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      const int idx = g.Index(r, c);
+      if (!with_run.InArea(idx)) continue;
+      const Vec2 q = g.CellCenter(r, c);
+      ASSERT_TRUE(predicted.SlamAble(idx)) << q.transpose();
+      EXPECT_FALSE(predicted.RunNear(idx));
+      const double d = q.x() < 1.0   ? (q - Vec2(1.0, 2.0)).norm()
+                       : q.x() > 5.0 ? (q - Vec2(5.0, 2.0)).norm()
+                                     : std::abs(q.y() - 2.0);
+      if (std::abs(d - o.run_radius_m) < 0.06) continue;  // the band's edge
+      if (d < o.run_radius_m) {
+        ++near;
+        EXPECT_TRUE(with_run.RunNear(idx));
+        EXPECT_TRUE(with_run.RunWeak(idx)) << q.transpose();
+        EXPECT_FALSE(with_run.SlamAble(idx));
+        EXPECT_TRUE(with_run.RunInformation(idx).Matrix().isApprox(P_run.inverse(), 1e-9));
+        EXPECT_EQ(WeakReasonOf(with_run, idx), WeakReason::kRunUncertain);
+      } else {
+        ++far;
+        EXPECT_FALSE(with_run.RunNear(idx));
+        EXPECT_TRUE(with_run.SlamAble(idx)) << q.transpose();
+      }
+    }
+  }
+  EXPECT_GT(near, 150);
+  EXPECT_GT(far, 1000);
+  const WeakAreaMap weak = FindWeakAreas(with_run);
+  ASSERT_EQ(weak.areas.size(), 1u);
+  EXPECT_EQ(weak.areas[0].reason, WeakReason::kRunUncertain);
+  EXPECT_NEAR(weak.areas[0].centroid.y(), 2.0, 0.05);
+
+  // A surveyed landmark at (3, 2.5): cells near it pass, as the sum says.
+  LandmarkMap surveyed = map;
+  PointLandmark cyl;
+  cyl.position = Vec2(3.0, 2.5);
+  cyl.covariance = 0.02 * 0.02 * Mat2::Identity();
+  cyl.surveyed = true;
+  surveyed.points.push_back(cyl);
+  const ObservabilityField repaired(scene, surveyed, o, run);
+  const Mat2 R =
+      Eigen::Vector2d(o.range_sigma_m * o.range_sigma_m, o.bearing_sigma_rad * o.bearing_sigma_rad)
+          .asDiagonal();
+  int fixed = 0, still_weak = 0;
+  for (double x = 1.05; x < 5.0; x += 0.1) {
+    int r, c;
+    ASSERT_TRUE(g.CellOf(Vec2(x, 2.05), &r, &c));
+    const int idx = g.Index(r, c);
+    const Vec2 q = g.CellCenter(r, c);
+    const PoseInformation J_cyl = PointLandmarkInformation(q, cyl.position, cyl.covariance, R);
+    EXPECT_TRUE(repaired.SurveyedInformation(idx).Matrix().isApprox(J_cyl.Matrix(), 1e-9));
+    const bool expect_able =
+        o.criterion.SlamAble(PoseInformation::FromMatrix(P_run.inverse()) + J_cyl);
+    EXPECT_EQ(repaired.SlamAble(idx), expect_able) << q.transpose();
+    (expect_able ? fixed : still_weak)++;
+  }
+  EXPECT_GT(fixed, 3);       // the landmark helps near it ...
+  EXPECT_GT(still_weak, 3);  // ... but not 2 m away
 }
 
 TEST(TrajectoryRasterTest, MaxAndMeanAlongThePath) {

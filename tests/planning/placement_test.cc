@@ -313,5 +313,40 @@ TEST(PlacementTest, TargetFractionFindsTheSmallestK) {
   EXPECT_FALSE(one.OptimizeForFraction(0.99).target_reached);
 }
 
+// The room is SLAM-able by prediction everywhere; the run was uncertain only
+// along its west half (x < 3). The optimizer's objective equals a field
+// recomputed with the chosen cylinder as a surveyed landmark, and the one
+// cylinder it places repairs run-weak cells, so it stands in the west.
+TEST(PlacementTest, RunWeakCellsDrawTheCylinderAndMatchTheRecomputedField) {
+  const FloorPlan plan = Room(8.0, 3.0);
+  const Scene scene(plan);
+  LandmarkMap map;
+  for (const Vec2& p : {Vec2(1.0, 0.6), Vec2(4.0, 2.4), Vec2(7.0, 0.6)})
+    map.points.push_back(Point(p));
+  ObservabilityOptions fo = FieldOptions(0.1, 8.0);
+  fo.run_radius_m = 0.4;
+  std::vector<RunPoseSample> run;
+  for (double x = 0.5; x <= 7.5 + 1e-9; x += 0.25) {
+    const double s = x < 3.0 ? 0.3 : 0.01;
+    run.push_back({Pose2{x, 1.5, 0.0}, Eigen::Vector3d(s * s, s * s, 0.03 * 0.03).asDiagonal()});
+  }
+  const ObservabilityField field(scene, map, fo, run);
+  PlacementOptions o;
+  o.candidate_stride_m = 0.3;
+  o.min_spacing_m = 0.5;
+  const PlacementOptimizer opt(scene, field, o);
+  const PlacementResult r = opt.Optimize(1);
+  ASSERT_EQ(r.positions.size(), 1u);
+  EXPECT_GT(r.after.slam_able_cells, r.before.slam_able_cells);
+  EXPECT_LT(r.positions[0].x(), 3.5);
+  LandmarkMap with = map;
+  PointLandmark cyl = Point(r.positions[0], o.prior_sigma_m);
+  cyl.surveyed = true;
+  with.points.push_back(cyl);
+  const ObservabilityField after(scene, with, field.grid(), field.operating_area(), fo, run);
+  EXPECT_NEAR(after.SlamAbleFraction(), r.after.slam_able_fraction, 1e-12);
+  EXPECT_NEAR(field.SlamAbleFraction(), r.before.slam_able_fraction, 1e-12);
+}
+
 }  // namespace
 }  // namespace salient

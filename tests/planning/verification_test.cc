@@ -70,5 +70,30 @@ TEST(VerificationTest, ValidateCylindersRejectsWhatCannotStand) {
   EXPECT_NE(stacked.find("overlaps cylinders[0]"), std::string::npos) << stacked;
 }
 
+// Surveyed cylinders along the home route's first 150 s (the kitchen's
+// south side, where the run drifts): paired with the same noise, every seed's
+// time-averaged det P_vv drops, and the result does not depend on the thread
+// count. A per-seed arm needs a placement for every seed.
+TEST(VerificationTest, SurveyedCylindersCutTheRunsUncertaintyPerSeed) {
+  const FloorPlan home = LoadPlanYaml(std::string(SALIENT_SOURCE_DIR) + "/maps/home.yaml");
+  const std::vector<Circle> cylinders = {{{6.0, 2.4}, 0.1}, {{8.3, 4.0}, 0.1}};
+  ValidateCylinders(home, cylinders, "test");
+  VerificationOptions o;
+  o.num_seeds = 2;
+  o.simulator.duration_s = 150.0;
+  o.surveyed_cylinder_sigma_m = 0.02;
+  o.threads = 1;
+  const VerificationResult one = Verify(home, {{"none", {}}, {"cylinders", cylinders}}, o);
+  o.threads = 2;
+  const VerificationResult two = Verify(home, {{"none", {}}, {"cylinders", cylinders}}, o);
+  for (int s = 0; s < 2; ++s) {
+    EXPECT_LT(one.arms[1].runs[s].mean_det, 0.5 * one.arms[0].runs[s].mean_det) << s;
+    EXPECT_EQ(one.arms[1].runs[s].mean_det, two.arms[1].runs[s].mean_det);
+  }
+  VerificationArm short_arm{"random", {}};
+  short_arm.cylinders_per_seed = {cylinders};
+  EXPECT_THROW(Verify(home, {{"none", {}}, short_arm}, o), InputError);
+}
+
 }  // namespace
 }  // namespace salient

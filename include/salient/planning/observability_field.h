@@ -144,6 +144,16 @@ struct ObservabilityOptions {
   // visible when it lies within both neighbouring rays' free range.
   int visibility_rays = 1440;
   ObservabilityCriterion criterion;
+  // The run's own uncertainty (ObservabilityField's `run` argument): a cell
+  // within this distance of the run's path takes the largest (by det) P_vv
+  // the run had there.
+  double run_radius_m = 0.25;
+};
+
+// One pose of a SLAM run with its filter covariance P_vv (plan frame).
+struct RunPoseSample {
+  Pose2 pose;
+  Mat3 covariance = Mat3::Zero();
 };
 
 // Returns the range–bearing z = (|p − t|, atan2(p − t) − θ) of landmark p from
@@ -199,15 +209,30 @@ struct LandmarkFootprint {
   std::vector<PoseInformation> information;  // per cell, parallel to `cells`
 };
 
+// The prediction J(c) assumes every landmark of the map is known; during the
+// first pass through an area the robot knows only what it has mapped so far,
+// and the run's own P_vv shows it (a landmark first seen there gives no
+// absolute information yet). When the run (`run`: its poses with P_vv) is
+// given, a cell near its path is SLAM-able only when, in addition, one
+// update of the run's covariance there with the *surveyed* landmarks usable
+// at the cell (PointLandmark::surveyed, known before the run) would bring it
+// inside the criterion's reference ellipsoid:
+//   λ_min(D (P_run⁻¹ + J_surveyed) D) > τ,
+// with P_run the largest (by det) P_vv within run_radius_m of the cell. A
+// cylinder placed and measured by the integrator is such a landmark, so the
+// optimizer can fix where the run was weak; an unknown cylinder could not
+// help there on the first pass.
 class ObservabilityField {
  public:
   // Computes the field of `landmarks` over the plan's operating area.
   ObservabilityField(const Scene& scene, const LandmarkMap& landmarks,
-                     const ObservabilityOptions& options);
+                     const ObservabilityOptions& options,
+                     const std::vector<RunPoseSample>& run = {});
   // Same over a given raster and operating area (CV_8U, grid.rows × grid.cols,
   // non-zero = inside).
   ObservabilityField(const Scene& scene, const LandmarkMap& landmarks, const FieldGrid& grid,
-                     const cv::Mat& operating_area, const ObservabilityOptions& options);
+                     const cv::Mat& operating_area, const ObservabilityOptions& options,
+                     const std::vector<RunPoseSample>& run = {});
 
   const FieldGrid& grid() const { return grid_; }
   const ObservabilityOptions& options() const { return options_; }
@@ -226,7 +251,23 @@ class ObservabilityField {
   // Returns the usable landmarks at a cell as (is_line, index) pairs.
   std::vector<std::pair<bool, int>> UsableLandmarks(int index) const;
   const std::vector<LandmarkFootprint>& footprints() const { return footprints_; }
-  bool SlamAble(int index) const { return options_.criterion.SlamAble(information_[index]); }
+  // Returns true when the cell passes the prediction and, near the run's
+  // path, the run test (see the class comment).
+  bool SlamAble(int index) const { return PredictedAble(index) && !RunWeak(index); }
+  bool PredictedAble(int index) const { return options_.criterion.SlamAble(information_[index]); }
+  // True when the run came near the cell and its covariance there, updated
+  // with the cell's surveyed landmarks, stays outside the reference.
+  bool RunWeak(int index) const {
+    return run_near_[index] &&
+           !options_.criterion.SlamAble(run_information_[index] + surveyed_information_[index]);
+  }
+  bool RunNear(int index) const { return run_near_[index] != 0; }
+  // P_run⁻¹ at the cell (zero where the run never came near).
+  const PoseInformation& RunInformation(int index) const { return run_information_[index]; }
+  // The part of Information(index) from surveyed point landmarks.
+  const PoseInformation& SurveyedInformation(int index) const {
+    return surveyed_information_[index];
+  }
   // Returns the SLAM-able fraction of the operating area.
   double SlamAbleFraction() const;
 
@@ -241,6 +282,7 @@ class ObservabilityField {
 
  private:
   void Compute(const Scene& scene);
+  void RasterizeRun(const std::vector<RunPoseSample>& run);
 
   FieldGrid grid_;
   ObservabilityOptions options_;
@@ -251,6 +293,9 @@ class ObservabilityField {
   std::vector<PoseInformation> information_;
   std::vector<int> usable_count_;
   std::vector<LandmarkFootprint> footprints_;
+  std::vector<unsigned char> run_near_;
+  std::vector<PoseInformation> run_information_;
+  std::vector<PoseInformation> surveyed_information_;
 };
 
 // The run's own det P_vv along its trajectory, rasterized onto a field grid

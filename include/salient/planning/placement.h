@@ -5,7 +5,9 @@
 // occlusion of other landmarks is neglected).
 //
 // Objective (lexicographic): the number of SLAM-able cells of the operating
-// area (ObservabilityCriterion; the fraction quantised to a cell) first, then
+// area (ObservabilityField::SlamAble, with the placed cylinders as surveyed
+// landmarks, so they also count in the run test near the run's path; the
+// fraction quantised to a cell) first, then
 // Σ_cells log det(I + D J D) (information gain, nats). The evaluation domain is
 // the field's operating area as computed (cells a placed cylinder makes
 // undrivable still count).
@@ -149,6 +151,9 @@ class PlacementOptimizer {
   // Per-cell running state of the objective.
   struct State {
     std::vector<PoseInformation> information;
+    // Near the run's path: P_run⁻¹ + surveyed information (the field's and
+    // the placed cylinders', which are surveyed landmarks).
+    std::vector<PoseInformation> run_information;
     std::vector<unsigned char> able;
     std::vector<double> gain;
     PlacementObjective objective;
@@ -161,6 +166,11 @@ class PlacementOptimizer {
     }
   };
 
+  // The objective's cell test: the field's SlamAble with information J and
+  // run-test information J_run (ObservabilityField::RunWeak).
+  bool Able(int index, const PoseInformation& J, const PoseInformation& J_run) const {
+    return criterion_.SlamAble(J) && (!field_.RunNear(index) || criterion_.SlamAble(J_run));
+  }
   void BuildOffsets();
   void BuildCandidates(const Scene& scene);
   State ComputeBaseState() const;

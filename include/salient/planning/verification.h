@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "salient/geometry/shapes.h"
@@ -24,8 +25,17 @@ namespace salient {
 
 // One configuration of the world: the plan plus these cylinders.
 struct VerificationArm {
+  VerificationArm() = default;
+  VerificationArm(std::string arm_name, std::vector<Circle> arm_cylinders)
+      : name(std::move(arm_name)), cylinders(std::move(arm_cylinders)) {}
+
   std::string name;  // "none", "optimized", "random", "weak-area centroids", ...
   std::vector<Circle> cylinders;
+  // When non-empty, run s (0-based seed index) uses cylinders_per_seed[s]
+  // instead of `cylinders`: a baseline redrawn per seed (random placement),
+  // so that the arm measures the placement method, not one lucky or unlucky
+  // draw. Must then hold at least num_seeds entries.
+  std::vector<std::vector<Circle>> cylinders_per_seed;
 };
 
 struct VerificationOptions {
@@ -34,6 +44,14 @@ struct VerificationOptions {
   Simulator::Options simulator;  // its seed is overwritten per run
   PipelineOptions pipeline;
   int threads = 0;  // 0 = all cores
+  // Cylinders as surveyed landmarks. When > 0, every arm's SLAM starts with
+  // its cylinders' planned centres in the map (SlamRunnerOptions::
+  // surveyed_points, σ = this per axis), and each world cylinder stands off
+  // its planned centre by a placement error drawn with this σ (seeded by
+  // the run's seed and the cylinder's index, so arms stay paired). 0: the
+  // cylinders are unknown landmarks, found by the front end like any
+  // feature (the paper's setting).
+  double surveyed_cylinder_sigma_m = 0.0;
   // A run whose ATE RMSE exceeds this (or is not finite) counts as diverged.
   double divergence_ate_m = 1.0;
   // Time step of the det P_vv(t) curves kept for plots (s).

@@ -1,6 +1,7 @@
 // Weak SLAM-able areas (DESIGN §5): cells of the operating area where the
 // pose is not observable with margin (ObservabilityCriterion: λ_min(D J D)
-// below the threshold), grouped into 8-connected regions.
+// below the threshold, or the run's own P_vv outside the reference there,
+// ObservabilityField::RunWeak), grouped into 8-connected regions.
 #ifndef SALIENT_PLANNING_WEAK_AREAS_H_
 #define SALIENT_PLANNING_WEAK_AREAS_H_
 
@@ -18,11 +19,18 @@ enum class WeakReason {
   kOneLandmark,         // a single landmark: rank(J) ≤ 2, one direction unobservable
   kDegenerateGeometry,  // ≥ 2 landmarks, but J ill-conditioned (nearly collinear,
                         // too far, too uncertain)
+  kRunUncertain,        // the prediction passes, but the run's own P_vv here was
+                        // outside the reference (first pass: the area's landmarks
+                        // were not mapped yet; ObservabilityField::RunWeak)
 };
+constexpr int kNumWeakReasons = 4;
 const char* ToString(WeakReason reason);
 
-// Returns the reason a cell with `usable_count` landmarks is weak.
+// Returns the reason a cell with `usable_count` landmarks fails the
+// prediction.
 WeakReason WeakReasonOf(int usable_count);
+// Returns the reason weak cell `index` of `field` is weak.
+WeakReason WeakReasonOf(const ObservabilityField& field, int index);
 
 struct WeakArea {
   int label = 0;  // 1-based, also the value in WeakAreaMap::labels
@@ -32,7 +40,7 @@ struct WeakArea {
   Box2 bbox;                                    // plan frame, cell extents
   WeakReason reason = WeakReason::kNoLandmark;  // the most frequent cell reason
                                                 // (ties: the lower enum value)
-  int reason_cells[3] = {0, 0, 0};              // cells per reason, indexed by WeakReason
+  int reason_cells[kNumWeakReasons] = {};       // cells per reason, indexed by WeakReason
 };
 
 struct WeakAreaOptions {

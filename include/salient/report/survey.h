@@ -44,6 +44,16 @@ struct SurveyOptions {
   PipelineOptions pipeline;
   ObservabilityOptions field;
   PlacementOptions placement;
+  // The field's run test (ObservabilityField::RunWeak) from the exploration
+  // run's P_vv.
+  bool use_run_uncertainty = true;
+  // The integrator places the cylinders at the planned positions, measured
+  // from the reference corners, and the robot's SLAM gets them as surveyed
+  // landmarks with σ = placement.prior_sigma_m (the σ the optimizer models);
+  // verification draws the placement error with the same σ. False: the
+  // cylinders are unknown landmarks the front end must find (the paper's
+  // setting; VerificationOptions::surveyed_cylinder_sigma_m = 0).
+  bool surveyed_cylinders = true;
   double occupancy_resolution_m = 0.05;
   double feature_match_radius_m = 0.3;
   // Stage progress: (stage name, fraction done in [0, 1]).
@@ -85,6 +95,9 @@ struct SurveyResult {
   double operating_area_m2 = 0.0;
 
   PlacementResult optimized, random_baseline, centroid_baseline;
+  // Random placements redrawn per verification seed (seed + i);
+  // random_draws[0] is random_baseline.
+  std::vector<PlacementResult> random_draws;
   double cylinder_radius_m = 0.1;
   // Per optimized cylinder: predicted SLAM-able fraction gained when it is
   // added in choice order, and the nearest CAD corner for a technician.
