@@ -2,6 +2,7 @@
 // SLAM run's landmark map) and `salient verify` (paired reruns with and
 // without a placement).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -70,6 +71,14 @@ void AddPlanCommand(CLI::App& app) {
     r.plan = LoadPlanAnyFormat(a->map);
     r.slam.map = ReadLandmarkMap(a->slam + "/landmarks.json");
     r.slam.slam = ReadTum(a->slam + "/trajectory_slam.tum");
+    // The run test of the field needs the run's P_vv along its path.
+    const std::string timeseries = a->slam + "/timeseries.csv";
+    if (std::filesystem::exists(timeseries)) {
+      r.slam.steps = ReadSlamTimeseries(timeseries);
+    } else if (!Globals().quiet) {
+      std::fprintf(stderr, "salient: %s not found: the field is the prediction alone\n",
+                   timeseries.c_str());
+    }
     ComputeFieldAndPlacement(o, &r);
     WriteFieldOutputs(a->out, r);
     WriteFileAtomic(a->out + "/placement.yaml", PlacementYaml(r));

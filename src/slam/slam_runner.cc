@@ -3,17 +3,25 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <cassert>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "salient/geometry/angles.h"
 #include "salient/io/atomic_file.h"
+#include "salient/io/error.h"
 
 namespace salient {
 namespace {
+
+constexpr const char* kTimeseriesHeader =
+    "t,x,y,theta,det_Pvv,sigma_x,sigma_y,sigma_theta,nees,num_landmarks,num_updates,mean_nis,"
+    "cov_xy,cov_xtheta,cov_ytheta";
 
 // Returns +1 when p is left of the directed line a→b (or on it), −1 when right.
 int SideOfLine(const Vec2& a, const Vec2& b, const Vec2& p) {
@@ -71,12 +79,15 @@ SlamRunner::SlamRunner(const SlamRunnerOptions& options) : options_(options), ek
 
 void SlamRunner::Start(const Pose2& pose) {
   ekf_.Reset(pose, Mat3::Zero());
+  num_surveyed_ = 0;
   id_to_landmark_.clear();
   source_ids_.clear();
   result_ = SlamResult{};
 }
 
 void SlamRunner::AddSurveyedPoints(double t) {
+  assert(ekf_.num_landmarks() == 0);
+  num_surveyed_ = static_cast<int>(options_.surveyed_points.size());
   for (const SurveyedPoint& p : options_.surveyed_points) {
     const int l = ekf_.AddSurveyedPoint(p.position, p.covariance, -1, t);
     ekf_.SetConfirmed(l, true);
@@ -105,7 +116,10 @@ void SlamRunner::Observe(double t, const std::vector<PointObservation>& points,
   };
   auto add_pair = [&](int l, const Vec2& z, const Mat2& R, int tag) {
     if (too_soon(l)) return;
-    paired.push_back({l, z, R});
+    Vec2 zz = z;
+    // A round surveyed landmark is seen at its surface: range |c − s| − ρ.
+    if (tag >= 0 && l < num_surveyed_) zz(0) += options_.surveyed_points[l].radius_m;
+    paired.push_back({l, zz, R});
     paired_obs.push_back(tag);
   };
   // --- points
@@ -519,6 +533,72 @@ SlamResult SlamRunner::Run(const ExplorationLog& log, const FrontEnd& front_end,
   return r;
 }
 
+std::vector<SlamStep> ParseSlamTimeseries(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 1;
+  if (!std::getline(in, line) || line != kTimeseriesHeader) {
+    throw InputError(name, 1, "header",
+                     "expected the header line \"" + std::string(kTimeseriesHeader) +
+                         "\" (timeseries.csv of salient slam)");
+  }
+  static const char* const kColumns[] = {
+      "t",           "x",        "y",           "theta",      "det_Pvv",
+      "sigma_x",     "sigma_y",  "sigma_theta", "nees",       "num_landmarks",
+      "num_updates", "mean_nis", "cov_xy",      "cov_xtheta", "cov_ytheta"};
+  constexpr int kNumColumns = 15;
+  std::vector<SlamStep> steps;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    if (static_cast<int>(cells.size()) != kNumColumns) {
+      throw InputError(name, line_no, "",
+                       "expected " + std::to_string(kNumColumns) +
+                           " comma-separated values, found " + std::to_string(cells.size()));
+    }
+    auto number = [&](int c, bool optional) -> std::optional<double> {
+      if (cells[c].empty() && optional) return std::nullopt;
+      double v = 0.0;
+      const char* b = cells[c].data();
+      const char* e = b + cells[c].size();
+      const auto res = std::from_chars(b, e, v);
+      if (res.ec != std::errc() || res.ptr != e || !std::isfinite(v)) {
+        throw InputError(name, line_no, kColumns[c],
+                         "expected a finite number, found \"" + cells[c] + "\"");
+      }
+      return v;
+    };
+    SlamStep s;
+    s.t = *number(0, false);
+    s.pose = {*number(1, false), *number(2, false), *number(3, false)};
+    s.det_Pvv = *number(4, false);
+    const double sx = *number(5, false), sy = *number(6, false), st = *number(7, false);
+    if (sx < 0.0 || sy < 0.0 || st < 0.0) {
+      throw InputError(name, line_no, "sigma_x", "expected non-negative sigmas");
+    }
+    s.nees = number(8, true);
+    s.num_landmarks = static_cast<int>(*number(9, false));
+    s.num_updates = static_cast<int>(*number(10, false));
+    s.mean_nis = number(11, true);
+    s.Pvv << sx * sx, *number(12, false), *number(13, false), 0.0, sy * sy, *number(14, false), 0.0,
+        0.0, st * st;
+    s.Pvv(1, 0) = s.Pvv(0, 1);
+    s.Pvv(2, 0) = s.Pvv(0, 2);
+    s.Pvv(2, 1) = s.Pvv(1, 2);
+    steps.push_back(s);
+  }
+  return steps;
+}
+
+std::vector<SlamStep> ReadSlamTimeseries(const std::string& path) {
+  return ParseSlamTimeseries(ReadFile(path), path);
+}
+
 void WriteSlamOutputs(const std::string& dir, const SlamResult& r,
                       const std::string& input_description) {
   MakeDirs(dir);
@@ -528,8 +608,7 @@ void WriteSlamOutputs(const std::string& dir, const SlamResult& r,
   WriteLandmarkMap(dir + "/landmarks.json", dir + "/landmarks.csv", r.map);
   WriteStreamAtomic(dir + "/timeseries.csv", [&](std::ostream& os) {
     os.precision(10);
-    os << "t,x,y,theta,det_Pvv,sigma_x,sigma_y,sigma_theta,nees,num_landmarks,num_updates,mean_"
-          "nis\n";
+    os << kTimeseriesHeader << '\n';
     for (const SlamStep& s : r.steps) {
       os << s.t << ',' << s.pose.x << ',' << s.pose.y << ',' << s.pose.theta << ',' << s.det_Pvv
          << ',' << std::sqrt(std::max(0.0, s.Pvv(0, 0))) << ','
@@ -538,7 +617,7 @@ void WriteSlamOutputs(const std::string& dir, const SlamResult& r,
       if (s.nees) os << *s.nees;
       os << ',' << s.num_landmarks << ',' << s.num_updates << ',';
       if (s.mean_nis) os << *s.mean_nis;
-      os << '\n';
+      os << ',' << s.Pvv(1, 0) << ',' << s.Pvv(2, 0) << ',' << s.Pvv(2, 1) << '\n';
     }
   });
   using nlohmann::json;

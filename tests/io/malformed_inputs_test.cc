@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/LU>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +33,7 @@
 #include "salient/report/placement_io.h"
 #include "salient/slam/landmark_map.h"
 #include "salient/slam/rb_log.h"
+#include "salient/slam/slam_runner.h"
 #include "tests/testing/input_errors.h"
 
 namespace salient {
@@ -247,6 +249,65 @@ TEST_P(MalformedLandmarkMap, RejectedWithFileAndKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, MalformedLandmarkMap, testing::ValuesIn(LandmarkCases()), CaseName);
+
+// ---------------------------------------------------------------------------
+// SLAM time series (timeseries.csv, read back by `salient plan`).
+
+const std::string kTimeseriesHeader =
+    "t,x,y,theta,det_Pvv,sigma_x,sigma_y,sigma_theta,nees,num_landmarks,num_updates,mean_nis,"
+    "cov_xy,cov_xtheta,cov_ytheta\n";
+
+std::vector<TextCase> TimeseriesCases() {
+  const std::string ok = "0,1,2,0.1,1e-9,0.1,0.2,0.01,,3,0,,0.001,0,0\n";
+  return {
+      {"Empty", "", {"bad.csv:1", "header"}},
+      {"OldHeader",
+       "t,x,y,theta,det_Pvv,sigma_x,sigma_y,sigma_theta,nees,num_landmarks,num_updates,mean_nis\n",
+       {"bad.csv:1", "cov_xy"}},
+      {"ShortRow", kTimeseriesHeader + ok + "1,2,3\n", {"bad.csv:3", "15", "found 3"}},
+      {"NotANumber",
+       kTimeseriesHeader + "0,one,2,0.1,1e-9,0.1,0.2,0.01,,3,0,,0,0,0\n",
+       {"bad.csv:2", "x", "one"}},
+      {"NegativeSigma",
+       kTimeseriesHeader + "0,1,2,0.1,1e-9,-0.1,0.2,0.01,,3,0,,0,0,0\n",
+       {"bad.csv:2", "sigma"}},
+      {"InfiniteCovariance",
+       kTimeseriesHeader + "0,1,2,0.1,1e-9,0.1,0.2,0.01,,3,0,,inf,0,0\n",
+       {"bad.csv:2", "cov_xy", "finite"}},
+  };
+}
+
+class MalformedTimeseries : public testing::TestWithParam<TextCase> {};
+
+TEST_P(MalformedTimeseries, RejectedWithFileLineAndColumn) {
+  const TextCase& c = GetParam();
+  ExpectFragments(MessageOf([&] { ParseSlamTimeseries(c.text, "bad.csv"); }), c.expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, MalformedTimeseries, testing::ValuesIn(TimeseriesCases()),
+                         CaseName);
+
+TEST(SlamTimeseries, WrittenStepsReadBackWithTheirCovariance) {
+  SlamResult r;
+  SlamStep s;
+  s.t = 0.5;
+  s.pose = {1.0, 2.0, -0.3};
+  s.Pvv << 0.04, 0.01, -0.002, 0.01, 0.09, 0.003, -0.002, 0.003, 0.0004;
+  s.det_Pvv = s.Pvv.determinant();
+  s.nees = 2.5;
+  s.num_landmarks = 4;
+  r.steps = {s, s};
+  r.steps[1].nees.reset();
+  const testing_support::ScratchDir dir("salient_ts", "roundtrip");
+  WriteSlamOutputs(dir.dir().string(), r, "test");
+  const std::vector<SlamStep> back = ReadSlamTimeseries((dir.dir() / "timeseries.csv").string());
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_LT((back[0].Pvv - s.Pvv).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(back[0].pose.theta, -0.3, 1e-12);
+  EXPECT_NEAR(*back[0].nees, 2.5, 1e-12);
+  EXPECT_FALSE(back[1].nees.has_value());
+  EXPECT_EQ(back[1].num_landmarks, 4);
+}
 
 // ---------------------------------------------------------------------------
 // Placement files.

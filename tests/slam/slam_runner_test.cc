@@ -326,6 +326,33 @@ TEST(SlamRunner, SurveyedPointCorrectsThePoseOnFirstSighting) {
   EXPECT_LT(with.steps.back().det_Pvv, without.steps.back().det_Pvv);
 }
 
+// A round surveyed landmark is seen at its surface: with its radius given,
+// a sighting at |c − s| − ρ agrees with the exact odometry and leaves the
+// pose where it is; taken for a point, it pulls the pose ρ-wards.
+TEST(SlamRunner, RoundSurveyedLandmarkIsSeenAtItsSurface) {
+  ExplorationLog log;
+  log.header.start_in_plan = Pose2{0.0, 0.0, 0.0};
+  const Vec2 c(3.0, 0.0);
+  const double rho = 0.1;
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.5 * k;
+    const Pose2 truth{0.1 * k, 0.0, 0.0};
+    log.records.push_back(OdometryPoseRecord{t, truth});
+    log.records.push_back(TruthRecord{t, truth});
+    if (k == 10) log.records.push_back(LandmarkRecord{t, -1, 2.0 - rho, 0.0});
+  }
+  SlamRunnerOptions o;
+  o.odometry.variance_per_m = 0.01;
+  SlamRunnerOptions as_point = o;
+  o.surveyed_points.push_back({c, 1e-6 * Mat2::Identity(), rho});
+  as_point.surveyed_points.push_back({c, 1e-6 * Mat2::Identity(), 0.0});
+  const SlamResult round = SlamRunner(o).Run(log);
+  const SlamResult point = SlamRunner(as_point).Run(log);
+  EXPECT_NEAR(round.slam.back().pose.x, 1.0, 1e-6);
+  EXPECT_GT(point.slam.back().pose.x, 1.0 + 0.5 * rho);
+  EXPECT_EQ(round.total_updates, 1);
+}
+
 // A face seen from across a wall is not the wall's other face: a line
 // landmark first seen from below (y = 1, seen from y = 0) and then a parallel
 // line 0.45 m behind it seen from above (y = 1.45, from y = 2). With the

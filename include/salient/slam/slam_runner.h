@@ -40,6 +40,10 @@ namespace salient {
 struct SurveyedPoint {
   Vec2 position = Vec2::Zero();
   Mat2 covariance = Mat2::Identity();
+  // A round landmark (cylinder) of this radius: sonar echoes come from its
+  // surface, so a point observation paired with it measures |c − s| − ρ and
+  // its range is lengthened by ρ before the update. 0: a point.
+  double radius_m = 0.0;
 };
 
 struct SlamRunnerOptions {
@@ -191,10 +195,17 @@ class SlamRunner {
   std::vector<int> id_to_landmark_;           // known id → landmark index
   std::vector<std::vector<int>> source_ids_;  // per landmark: true ids seen (scoring)
   SlamResult result_;
+  int num_surveyed_ = 0;  // landmarks 0 .. num_surveyed_ − 1 are surveyed_points
   double obs_scale_ = 1.0;
   int step_updates_ = 0;
   double step_nis_ = 0.0;
 };
+
+// Returns the steps of a timeseries.csv written by WriteSlamOutputs (t, pose,
+// det_Pvv, P_vv from the sigmas and covariances, nees, counts, mean_nis).
+// Throws InputError naming the file, line and column on anything else.
+std::vector<SlamStep> ParseSlamTimeseries(const std::string& text, const std::string& name);
+std::vector<SlamStep> ReadSlamTimeseries(const std::string& path);
 
 // Writes trajectory_{truth,odom,slam}.tum, landmarks.{json,csv},
 // timeseries.csv and summary.json into `dir` (created). `extra` is merged
