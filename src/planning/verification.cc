@@ -240,6 +240,7 @@ VerificationResult Verify(const FloorPlan& plan, const std::vector<VerificationA
             SurveyedPoint p;
             p.position = placed[i].center;
             p.covariance = sigma * sigma * Mat2::Identity();
+            p.radius_m = placed[i].radius_m;
             pipeline.slam.surveyed_points.push_back(p);
             Rng rng = Rng::Stream(sim.seed, kPlacementErrorStream + i);
             placed[i].center += sigma * Vec2(rng.Normal(), rng.Normal());

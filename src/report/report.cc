@@ -368,7 +368,7 @@ cv::Mat DrawPlacementPanel(const SurveyResult& r, const ReportOptions& o) {
     PutText(c.image(), label, {x, center.y - o.font_px / 2}, o.font_px * 3 / 4, kBlack);
   }
   c.DrawLegend({{"suggested cylinder (n: x, y, gain)", kCylinderRed},
-                {"random baseline", kRandomGrey},
+                {"random baseline (first of the per-seed draws)", kRandomGrey},
                 {"weak-area centroid baseline", kCentroidOrange},
                 {"keep-out zone", cv::Scalar(40, 40, 220)}});
   c.DrawScaleBar();
@@ -419,8 +419,13 @@ cv::Mat DrawTablePanel(const SurveyResult& r, const ReportOptions& o) {
                                          SignedPct(cmp->det2_change_ci_low) + ", " +
                                          SignedPct(cmp->det2_change_ci_high) + "]"});
   }
+  rows.push_back(
+      {"Cylinders in the verification SLAM",
+       r.options.surveyed_cylinders
+           ? Fmt("surveyed landmarks, placement σ %.3f m", r.options.placement.prior_sigma_m)
+           : std::string("unknown landmarks (found by the front end)")});
   if (const PairedComparison* rnd = FindComparison(r, "random")) {
-    rows.push_back({"random placement: det / ATE change",
+    rows.push_back({"random placement (redrawn per seed): det / ATE change",
                     SignedPct(rnd->det_change) + " / " + SignedPct(rnd->ate_change)});
   }
   rows.push_back({"SLAM-able fraction before / after (predicted)",

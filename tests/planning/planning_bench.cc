@@ -8,8 +8,10 @@
 #include <string>
 
 #include "salient/planning/observability_field.h"
+#include "salient/planning/pipeline.h"
 #include "salient/planning/placement.h"
 #include "salient/planning/weak_areas.h"
+#include "salient/sim/simulator.h"
 #include "salient/world/plan_io.h"
 #include "salient/world/scene.h"
 
@@ -111,6 +113,33 @@ void BM_PlanK5Home(benchmark::State& state) {
   state.counters["swaps"] = r.swaps;
 }
 BENCHMARK(BM_PlanK5Home)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The survey's own case: the simulated home run (seed 1) through the sonar
+// SLAM gives the landmark map and the run's P_vv; the field with its run
+// test (arg 0: field only, arg 1: field + candidate set + greedy/swaps k = 5).
+void BM_SurveyFieldAndPlanHome(benchmark::State& state) {
+  static const SlamResult slam = [] {
+    Simulator::Options so;
+    so.seed = 1;
+    return RunSonarSlam(Simulator(so).Run(Home()), PipelineOptions{});
+  }();
+  std::vector<RunPoseSample> run;
+  for (const SlamStep& s : slam.steps) run.push_back({s.pose, s.Pvv});
+  double fraction = 0.0;
+  for (auto _ : state) {
+    const ObservabilityField field(HomeScene(), slam.map, ObservabilityOptions{}, run);
+    if (state.range(0) == 0) {
+      fraction = field.SlamAbleFraction();
+    } else {
+      const PlacementOptimizer opt(HomeScene(), field, PlacementOptions{});
+      fraction = opt.Optimize(5).after.slam_able_fraction;
+    }
+    benchmark::DoNotOptimize(fraction);
+  }
+  state.counters["slam_able"] = fraction;
+  state.counters["run_poses"] = static_cast<double>(run.size());
+}
+BENCHMARK(BM_SurveyFieldAndPlanHome)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_GreedyK5Home(benchmark::State& state) {
   static const PlacementOptimizer built(HomeScene(), HomeField(), PlacementOptions{});
