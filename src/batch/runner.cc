@@ -55,12 +55,13 @@ struct Evaluated {
 };
 
 Evaluated SimulateAndSlam(const FloorPlan& plan, const RunSpec& run, std::string* stage,
-                          const char* sim_stage, const char* slam_stage) {
+                          const char* sim_stage, const char* slam_stage,
+                          const PipelineOptions& pipeline = {}) {
   Evaluated e;
   SetStage(stage, sim_stage);
   const ExplorationLog log = Simulator(SimOptions(run)).Run(plan, &e.stats);
   SetStage(stage, slam_stage);
-  e.slam = RunSonarSlam(log, PipelineOptions{});
+  e.slam = RunSonarSlam(log, pipeline);
   e.metrics = MetricsOf(e.slam, run.settings.curve_step_s, run.settings.divergence_ate_m);
   e.ate = ComputeAte(e.slam.truth, e.slam.slam);
   return e;
@@ -189,7 +190,9 @@ json ExecuteRun(const RunSpec& run, std::string* stage) {
       const Scene scene(plan);
       ObservabilityOptions field_options;
       field_options.resolution_m = run.settings.field_resolution_m;
-      const ObservabilityField field(scene, pre.slam.map, field_options);
+      std::vector<RunPoseSample> pre_run;
+      for (const SlamStep& s : pre.slam.steps) pre_run.push_back({s.pose, s.Pvv});
+      const ObservabilityField field(scene, pre.slam.map, field_options, pre_run);
       SetStage(stage, "placement");
       PlacementOptions popt;
       popt.cylinder_radius_m = run.settings.cylinder_radius_m;
@@ -214,8 +217,11 @@ json ExecuteRun(const RunSpec& run, std::string* stage) {
   placement["num_cylinders"] = static_cast<int>(cylinders.size());
   summary["placement"] = placement;
 
-  const FloorPlan world = cylinders.empty() ? plan : WithCylinders(plan, cylinders);
-  const Evaluated e = SimulateAndSlam(world, run, stage, "simulate", "slam");
+  placement["surveyed_sigma_m"] = run.settings.surveyed_sigma_m;
+  const CylinderRun placed =
+      PlaceCylinders(plan, cylinders, run.settings.surveyed_sigma_m, run.seed, PipelineOptions{});
+  const Evaluated e =
+      SimulateAndSlam(placed.world, run, stage, "simulate", "slam", placed.pipeline);
   const json m = MetricsJson(e, run.settings.curve_step_s);
   for (auto it = m.begin(); it != m.end(); ++it) summary[it.key()] = it.value();
   summary["status"] = e.metrics.diverged ? "diverged" : "ok";

@@ -106,7 +106,8 @@ class Parser {
     if (const YAML::Node p = root["placement"]) {
       CheckMap(p, "placement");
       CheckKeys(p, "placement",
-                {"cylinder_radius_m", "min_spacing_m", "candidate_stride_m", "field_resolution_m"});
+                {"cylinder_radius_m", "min_spacing_m", "candidate_stride_m", "field_resolution_m",
+                 "surveyed_sigma_m"});
       if (p["cylinder_radius_m"])
         st.cylinder_radius_m = Positive(p["cylinder_radius_m"], "placement.cylinder_radius_m");
       if (p["min_spacing_m"])
@@ -115,6 +116,8 @@ class Parser {
         st.candidate_stride_m = Positive(p["candidate_stride_m"], "placement.candidate_stride_m");
       if (p["field_resolution_m"])
         st.field_resolution_m = Positive(p["field_resolution_m"], "placement.field_resolution_m");
+      if (p["surveyed_sigma_m"])
+        st.surveyed_sigma_m = NonNegative(p["surveyed_sigma_m"], "placement.surveyed_sigma_m");
     }
     if (const YAML::Node m = root["metrics"]) {
       CheckMap(m, "metrics");
@@ -531,6 +534,7 @@ nlohmann::json RunSettings::ToJson() const {
   j["min_spacing_m"] = min_spacing_m;
   j["candidate_stride_m"] = candidate_stride_m;
   j["field_resolution_m"] = field_resolution_m;
+  j["surveyed_sigma_m"] = surveyed_sigma_m;
   j["divergence_ate_m"] = divergence_ate_m;
   j["curve_step_s"] = curve_step_s;
   return j;

@@ -138,6 +138,27 @@ FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Circle>& cylind
   return out;
 }
 
+CylinderRun PlaceCylinders(const FloorPlan& plan, const std::vector<Circle>& planned,
+                           double surveyed_sigma_m, uint64_t seed,
+                           const PipelineOptions& pipeline) {
+  CylinderRun run;
+  run.pipeline = pipeline;
+  std::vector<Circle> placed = planned;
+  if (surveyed_sigma_m > 0.0) {
+    for (size_t i = 0; i < placed.size(); ++i) {
+      SurveyedPoint p;
+      p.position = planned[i].center;
+      p.covariance = surveyed_sigma_m * surveyed_sigma_m * Mat2::Identity();
+      p.radius_m = planned[i].radius_m;
+      run.pipeline.slam.surveyed_points.push_back(p);
+      Rng rng = Rng::Stream(seed, kPlacementErrorStream + i);
+      placed[i].center += surveyed_sigma_m * Vec2(rng.Normal(), rng.Normal());
+    }
+  }
+  run.world = WithCylinders(plan, placed);
+  return run;
+}
+
 void ValidateCylinders(const FloorPlan& plan, const std::vector<Circle>& cylinders,
                        const std::string& source) {
   auto key = [](size_t i) { return "cylinders[" + std::to_string(i) + "]"; };
@@ -229,25 +250,11 @@ VerificationResult Verify(const FloorPlan& plan, const std::vector<VerificationA
         Simulator::Options sim = options.simulator;
         sim.seed = options.first_seed + s;
         const VerificationArm& arm = arms[a];
-        std::vector<Circle> placed =
-            arm.cylinders_per_seed.empty() ? arm.cylinders : arm.cylinders_per_seed[s];
-        PipelineOptions pipeline = options.pipeline;
-        const double sigma = options.surveyed_cylinder_sigma_m;
-        if (sigma > 0.0) {
-          // The SLAM knows the planned centres; the world has them off by
-          // the placement error.
-          for (size_t i = 0; i < placed.size(); ++i) {
-            SurveyedPoint p;
-            p.position = placed[i].center;
-            p.covariance = sigma * sigma * Mat2::Identity();
-            p.radius_m = placed[i].radius_m;
-            pipeline.slam.surveyed_points.push_back(p);
-            Rng rng = Rng::Stream(sim.seed, kPlacementErrorStream + i);
-            placed[i].center += sigma * Vec2(rng.Normal(), rng.Normal());
-          }
-        }
-        const ExplorationLog log = Simulator(sim).Run(WithCylinders(plan, placed));
-        const SlamResult slam = RunSonarSlam(log, pipeline);
+        const CylinderRun run = PlaceCylinders(
+            plan, arm.cylinders_per_seed.empty() ? arm.cylinders : arm.cylinders_per_seed[s],
+            options.surveyed_cylinder_sigma_m, sim.seed, options.pipeline);
+        const ExplorationLog log = Simulator(sim).Run(run.world);
+        const SlamResult slam = RunSonarSlam(log, run.pipeline);
         RunMetrics m = MetricsOf(slam, options.curve_step_s, options.divergence_ate_m);
         m.seed = sim.seed;
         result.arms[a].runs[s] = std::move(m);

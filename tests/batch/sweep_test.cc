@@ -119,9 +119,10 @@ TEST(SweepTest, EverySettingChangesTheHash) {
   const std::string h = Parse(base).runs[0].config_hash;
   for (const std::string extra :
        {"simulation: {duration_s: 10}\n", "placement: {cylinder_radius_m: 0.12}\n",
-        "metrics: {divergence_ate_m: 2}\n", "sensors: {beam_width_deg: 25}\n",
-        "sensors: {noise_scale: 1.5}\n", "sensors: {odom_error_scale: 0}\n",
-        "sensors: {active_sonars: [1, 2, 3]}\n", "strategies: [{optimized: 1}]\n"}) {
+        "placement: {surveyed_sigma_m: 0}\n", "metrics: {divergence_ate_m: 2}\n",
+        "sensors: {beam_width_deg: 25}\n", "sensors: {noise_scale: 1.5}\n",
+        "sensors: {odom_error_scale: 0}\n", "sensors: {active_sonars: [1, 2, 3]}\n",
+        "strategies: [{optimized: 1}]\n"}) {
     EXPECT_NE(Parse(base + extra).runs[0].config_hash, h) << extra;
   }
   // Defaults spelt out give the same run.
@@ -196,6 +197,9 @@ TEST(SweepTest, RejectsBadInputWithFileLineAndKey) {
               ::testing::HasSubstr("duplicate map name"));
   EXPECT_THAT(ErrorOf("salient_sweep: 1\nmaps: [l_room.yaml]\nsensors: {beam_width_deg: -3}\n"),
               ::testing::HasSubstr("sensors.beam_width_deg"));
+  EXPECT_THAT(
+      ErrorOf("salient_sweep: 1\nmaps: [l_room.yaml]\nplacement: {surveyed_sigma_m: -0.1}\n"),
+      ::testing::HasSubstr("placement.surveyed_sigma_m"));
   EXPECT_THAT(ErrorOf("salient_sweep: 1\nmaps: []\n"), ::testing::HasSubstr("at least one map"));
   EXPECT_THAT(ErrorOf("salient_sweep: 1\nmaps: [l_room.yaml]\n"
                       "strategies: [{manual: {name: m, cylinders: [[1, 2]]}}]\n"),

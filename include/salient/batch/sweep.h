@@ -23,7 +23,7 @@
 //   seeds: {first: 1, count: 10}     # or an explicit list [1, 2, 7]
 //   simulation: {duration_s: 120}    # 0 = the whole route
 //   placement: {cylinder_radius_m: 0.1, min_spacing_m: 1.0, candidate_stride_m: 0.2,
-//               field_resolution_m: 0.1}
+//               field_resolution_m: 0.1, surveyed_sigma_m: 0.02}
 //   metrics: {divergence_ate_m: 1.0, curve_step_s: 5}
 //   runs:                            # optional explicit runs after the grid
 //     - {map: 0, strategy: {optimized: 3}, seed: 11, beam_width_deg: 25}
@@ -88,6 +88,10 @@ struct RunSettings {
   double min_spacing_m = 1.0;
   double candidate_stride_m = 0.2;
   double field_resolution_m = 0.1;
+  // Placement σ of the cylinders, given to the SLAM as surveyed landmarks
+  // (as `salient survey` verifies; VerificationOptions::
+  // surveyed_cylinder_sigma_m); 0 = unknown landmarks (the paper's setting).
+  double surveyed_sigma_m = 0.02;
   double divergence_ate_m = 1.0;
   double curve_step_s = 5.0;
 

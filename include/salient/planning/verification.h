@@ -107,6 +107,19 @@ struct VerificationResult {
 FloorPlan WithCylinders(const FloorPlan& plan, const std::vector<Circle>& cylinders,
                         const std::string& prefix = "cyl");
 
+// One rerun's world and SLAM configuration with `planned` cylinders. When
+// surveyed_sigma_m > 0 the SLAM gets the planned centres as surveyed round
+// landmarks (σ per axis, the cylinder's radius) and the world has each
+// cylinder off its planned centre by a placement error N(0, σ² I) drawn from
+// Rng::Stream(seed, 1000 + i); otherwise the world has them as planned and
+// the SLAM knows nothing of them.
+struct CylinderRun {
+  FloorPlan world;
+  PipelineOptions pipeline;
+};
+CylinderRun PlaceCylinders(const FloorPlan& plan, const std::vector<Circle>& planned,
+                           double surveyed_sigma_m, uint64_t seed, const PipelineOptions& pipeline);
+
 // Throws InputError(source, 0, "cylinders[i]", ...) when cylinder i cannot
 // stand where it is (it overlaps a wall, obstacle or another cylinder) and
 // InputError(source, 0, "cylinders", ...) when the cylinders together make
