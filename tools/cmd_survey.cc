@@ -25,6 +25,7 @@ struct SurveyArgs {
   uint64_t seed = 1;
   int threads = 0;
   double duration_s = 0.0;
+  bool unknown_cylinders = false;
 };
 
 Pose2 ParseStart(const std::string& s) {
@@ -69,9 +70,13 @@ void AddSurveyCommand(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the exploration run")->capture_default_str();
   cmd->add_option("-j,--threads", args->threads, "Worker threads (0 = all cores)");
   cmd->add_option("--duration", args->duration_s, "Limit simulated runs to this many seconds");
+  cmd->add_flag("--unknown-cylinders", args->unknown_cylinders,
+                "Verify with the cylinders as unknown landmarks (the paper's setting) instead of "
+                "surveyed ones");
   cmd->add_option("--out", args->out, "Output folder (default: output/<plan name>)");
   cmd->callback([args]() {
     SurveyOptions o;
+    o.surveyed_cylinders = !args->unknown_cylinders;
     o.plan_path = args->map;
     if (!args->log.empty()) o.log_path = args->log;
     if (!args->start.empty()) o.start_in_plan = ParseStart(args->start);

@@ -517,7 +517,8 @@ PlacementResult PlacementOptimizer::Exhaustive(int k) const {
   int evaluations = 0;
   std::vector<int> current;
   State state = BaseState();
-  // Undo log per depth: (cell, old information, old able, old gain).
+  // Undo log per depth: (cell, old information and run information, old
+  // able, old gain).
   struct Undo {
     int idx;
     PoseInformation information, run_information;
