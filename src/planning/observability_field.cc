@@ -307,6 +307,7 @@ void ObservabilityField::RasterizeRun(const std::vector<RunPoseSample>& run) {
   const int n = grid_.size();
   run_near_.assign(n, 0);
   run_information_.assign(n, PoseInformation{});
+  has_run_ = !run.empty();
   if (run.empty()) return;
   if (!(options_.run_radius_m >= 0.0)) throw InputError("observability: expected run_radius >= 0");
   // Per cell the largest-det covariance of the path within run_radius_m.

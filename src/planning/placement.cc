@@ -173,15 +173,17 @@ PlacementOptimizer::State PlacementOptimizer::ComputeBaseState() const {
   State s;
   const int n = field_.grid().size();
   s.information = field_.information();
-  s.run_information.assign(n, PoseInformation{});
+  if (field_.HasRun()) s.run_information.assign(n, PoseInformation{});
   s.able.assign(n, 0);
   s.gain.assign(n, 0.0);
   int cells = 0;
   double info = 0.0;
   for (int i = 0; i < n; ++i) {
     if (!field_.InArea(i)) continue;
-    s.run_information[i] = field_.RunInformation(i) + field_.SurveyedInformation(i);
-    s.able[i] = Able(i, s.information[i], s.run_information[i]) ? 1 : 0;
+    if (field_.RunNear(i)) {
+      s.run_information[i] = field_.RunInformation(i) + field_.SurveyedInformation(i);
+    }
+    s.able[i] = Able(s, i, s.information[i], PoseInformation{}) ? 1 : 0;
     s.gain[i] = criterion_.InformationGain(s.information[i]);
     cells += s.able[i];
     info += s.gain[i];
@@ -206,8 +208,7 @@ PlacementOptimizer::Gain PlacementOptimizer::GainOf(int candidate, const State& 
     const Offset& off = offsets_[k];
     const int idx = base + off.linear;
     const PoseInformation J = state.information[idx] + off.information;
-    const PoseInformation J_run = state.run_information[idx] + off.information;
-    g.cells += (Able(idx, J, J_run) ? 1 : 0) - state.able[idx];
+    g.cells += (Able(state, idx, J, off.information) ? 1 : 0) - state.able[idx];
     g.information += criterion_.InformationGain(J) - state.gain[idx];
   }
   return g;
@@ -219,9 +220,9 @@ void PlacementOptimizer::Apply(int candidate, State* state) const {
     const Offset& off = offsets_[k];
     const int idx = base + off.linear;
     state->information[idx] += off.information;
-    state->run_information[idx] += off.information;
+    if (field_.RunNear(idx)) state->run_information[idx] += off.information;
     const unsigned char able =
-        Able(idx, state->information[idx], state->run_information[idx]) ? 1 : 0;
+        Able(*state, idx, state->information[idx], PoseInformation{}) ? 1 : 0;
     const double gain = criterion_.InformationGain(state->information[idx]);
     state->objective.slam_able_cells += able - state->able[idx];
     state->objective.total_information += gain - state->gain[idx];
@@ -545,8 +546,9 @@ PlacementResult PlacementOptimizer::Exhaustive(int k) const {
       const int base = candidates_[a].cell;
       for (int off : footprints_[a]) {
         const int idx = base + offsets_[off].linear;
-        undo.push_back({idx, state.information[idx], state.run_information[idx], state.able[idx],
-                        state.gain[idx]});
+        const PoseInformation run =
+            field_.RunNear(idx) ? state.run_information[idx] : PoseInformation{};
+        undo.push_back({idx, state.information[idx], run, state.able[idx], state.gain[idx]});
       }
       Apply(a, &state);
       current.push_back(a);
@@ -556,7 +558,7 @@ PlacementResult PlacementOptimizer::Exhaustive(int k) const {
       current.pop_back();
       for (const Undo& u : undo) {
         state.information[u.idx] = u.information;
-        state.run_information[u.idx] = u.run_information;
+        if (field_.RunNear(u.idx)) state.run_information[u.idx] = u.run_information;
         state.able[u.idx] = u.able;
         state.gain[u.idx] = u.gain;
       }

@@ -262,6 +262,8 @@ class ObservabilityField {
            !options_.criterion.SlamAble(run_information_[index] + surveyed_information_[index]);
   }
   bool RunNear(int index) const { return run_near_[index] != 0; }
+  // True when the field was given a run (some cell may be RunNear).
+  bool HasRun() const { return has_run_; }
   // P_run⁻¹ at the cell (zero where the run never came near).
   const PoseInformation& RunInformation(int index) const { return run_information_[index]; }
   // The part of Information(index) from surveyed point landmarks.
@@ -293,6 +295,7 @@ class ObservabilityField {
   std::vector<PoseInformation> information_;
   std::vector<int> usable_count_;
   std::vector<LandmarkFootprint> footprints_;
+  bool has_run_ = false;
   std::vector<unsigned char> run_near_;
   std::vector<PoseInformation> run_information_;
   std::vector<PoseInformation> surveyed_information_;

@@ -152,7 +152,8 @@ class PlacementOptimizer {
   struct State {
     std::vector<PoseInformation> information;
     // Near the run's path: P_run⁻¹ + surveyed information (the field's and
-    // the placed cylinders', which are surveyed landmarks).
+    // the placed cylinders', which are surveyed landmarks); empty when the
+    // field has no run.
     std::vector<PoseInformation> run_information;
     std::vector<unsigned char> able;
     std::vector<double> gain;
@@ -166,10 +167,13 @@ class PlacementOptimizer {
     }
   };
 
-  // The objective's cell test: the field's SlamAble with information J and
-  // run-test information J_run (ObservabilityField::RunWeak).
-  bool Able(int index, const PoseInformation& J, const PoseInformation& J_run) const {
-    return criterion_.SlamAble(J) && (!field_.RunNear(index) || criterion_.SlamAble(J_run));
+  // The objective's cell test: the field's SlamAble with information J and,
+  // near the run's path, run-test information state.run_information[index]
+  // + J_added (ObservabilityField::RunWeak; formed only when J passes).
+  bool Able(const State& state, int index, const PoseInformation& J,
+            const PoseInformation& J_added) const {
+    return criterion_.SlamAble(J) &&
+           (!field_.RunNear(index) || criterion_.SlamAble(state.run_information[index] + J_added));
   }
   void BuildOffsets();
   void BuildCandidates(const Scene& scene);
