@@ -215,9 +215,9 @@ json ExecuteRun(const RunSpec& run, std::string* stage) {
   for (const Circle& c : cylinders) cyl.push_back({c.center.x(), c.center.y(), c.radius_m});
   placement["cylinders"] = cyl;
   placement["num_cylinders"] = static_cast<int>(cylinders.size());
+  placement["surveyed_sigma_m"] = run.settings.surveyed_sigma_m;
   summary["placement"] = placement;
 
-  placement["surveyed_sigma_m"] = run.settings.surveyed_sigma_m;
   const CylinderRun placed =
       PlaceCylinders(plan, cylinders, run.settings.surveyed_sigma_m, run.seed, PipelineOptions{});
   const Evaluated e =

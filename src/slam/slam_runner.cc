@@ -334,6 +334,7 @@ SlamResult SlamRunner::Finish() {
       p.position = ekf_.point(l);
       p.covariance = ekf_.point_covariance(l);
       p.num_observations = info.num_observations;
+      p.surveyed = l < num_surveyed_;
       r.map.points.push_back(p);
     } else {
       LineLandmark q;

@@ -139,6 +139,7 @@ TEST(BatchRunTest, FailuresAreRecordedAndPairedSeedsHold) {
     EXPECT_EQ(opt["placement"]["num_cylinders"].get<int>(),
               static_cast<int>(opt["placement"]["cylinders"].size()));
     EXPECT_LE(opt["placement"]["num_cylinders"].get<int>(), 1);
+    EXPECT_DOUBLE_EQ(opt["placement"]["surveyed_sigma_m"].get<double>(), 0.02);
     // Paired seeds: the optimized strategy's pre-run is exactly the "none"
     // run of the same map and seed.
     for (const RunSpec& n : sweep.runs) {

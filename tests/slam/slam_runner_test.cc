@@ -319,6 +319,7 @@ TEST(SlamRunner, SurveyedPointCorrectsThePoseOnFirstSighting) {
   const SlamResult with = SlamRunner(o).Run(log);
   const SlamResult without = SlamRunner(without_options).Run(log);
   ASSERT_EQ(with.map.points.size(), 1u);
+  EXPECT_TRUE(with.map.points[0].surveyed);
   EXPECT_LT((with.map.points[0].position - A).norm(), 1e-3);
   EXPECT_EQ(with.new_landmarks, 0);
   EXPECT_NEAR(without.slam.back().pose.x, 1.1, 1e-9);             // dead reckoning

@@ -46,10 +46,11 @@ struct VerificationOptions {
   int threads = 0;  // 0 = all cores
   // Cylinders as surveyed landmarks. When > 0, every arm's SLAM starts with
   // its cylinders' planned centres in the map (SlamRunnerOptions::
-  // surveyed_points, σ = this per axis, radius = the cylinder's), and each world cylinder stands
-  // off its planned centre by a placement error drawn with this σ (seeded by the run's seed and the
-  // cylinder's index, so arms stay paired). 0: the cylinders are unknown landmarks, found by the
-  // front end like any feature (the paper's setting).
+  // surveyed_points: σ = this per axis, radius = the cylinder's) and each
+  // world cylinder stands off its planned centre by a placement error drawn
+  // with this σ (PlaceCylinders; seeded by the run's seed and the cylinder's
+  // index, so arms stay paired). 0: the cylinders are unknown landmarks,
+  // found by the front end like any feature (the paper's setting).
   double surveyed_cylinder_sigma_m = 0.0;
   // A run whose ATE RMSE exceeds this (or is not finite) counts as diverged.
   double divergence_ate_m = 1.0;
