@@ -198,6 +198,7 @@ json ExecuteRun(const RunSpec& run, std::string* stage) {
       popt.cylinder_radius_m = run.settings.cylinder_radius_m;
       popt.min_spacing_m = run.settings.min_spacing_m;
       popt.candidate_stride_m = run.settings.candidate_stride_m;
+      popt.surveyed_cylinders = run.settings.surveyed_sigma_m > 0.0;
       const PlacementOptimizer optimizer(scene, field, popt);
       const PlacementResult result = run.strategy.kind == StrategyKind::kOptimized
                                          ? optimizer.Optimize(run.strategy.k)

@@ -220,7 +220,9 @@ void PlacementOptimizer::Apply(int candidate, State* state) const {
     const Offset& off = offsets_[k];
     const int idx = base + off.linear;
     state->information[idx] += off.information;
-    if (field_.RunNear(idx)) state->run_information[idx] += off.information;
+    if (options_.surveyed_cylinders && field_.RunNear(idx)) {
+      state->run_information[idx] += off.information;
+    }
     const unsigned char able =
         Able(*state, idx, state->information[idx], PoseInformation{}) ? 1 : 0;
     const double gain = criterion_.InformationGain(state->information[idx]);

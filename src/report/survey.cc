@@ -101,7 +101,9 @@ void ComputeFieldAndPlacement(const SurveyOptions& options, SurveyResult* r,
   r->det_pvv_along_path = RasterizeTrajectoryValues(r->field_grid, det_samples);
 
   if (on_placement) on_placement();
-  const PlacementOptimizer optimizer(scene, field, options.placement);
+  PlacementOptions placement = options.placement;
+  placement.surveyed_cylinders = options.surveyed_cylinders;
+  const PlacementOptimizer optimizer(scene, field, placement);
   r->cylinder_radius_m = options.placement.cylinder_radius_m;
   r->optimized = options.target_fraction ? optimizer.OptimizeForFraction(*options.target_fraction)
                                          : optimizer.Optimize(options.k);
@@ -136,7 +138,7 @@ void ComputeFieldAndPlacement(const SurveyOptions& options, SurveyResult* r,
       l.position = p;
       l.covariance =
           Mat2::Identity() * options.placement.prior_sigma_m * options.placement.prior_sigma_m;
-      l.surveyed = true;
+      l.surveyed = options.surveyed_cylinders;
       with.points.push_back(l);
     }
     const ObservabilityField after(scene, with, r->field_grid, r->operating_area, options.field,

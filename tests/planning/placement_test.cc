@@ -346,6 +346,15 @@ TEST(PlacementTest, RunWeakCellsDrawTheCylinderAndMatchTheRecomputedField) {
   const ObservabilityField after(scene, with, field.grid(), field.operating_area(), fo, run);
   EXPECT_NEAR(after.SlamAbleFraction(), r.after.slam_able_fraction, 1e-12);
   EXPECT_NEAR(field.SlamAbleFraction(), r.before.slam_able_fraction, 1e-12);
+
+  // Unknown cylinders cannot repair where the run was blind: every cell is
+  // SLAM-able by prediction, so no placement gains a cell.
+  PlacementOptions unknown = o;
+  unknown.surveyed_cylinders = false;
+  const PlacementOptimizer blind(scene, field, unknown);
+  const PlacementResult u = blind.Optimize(1);
+  EXPECT_EQ(u.after.slam_able_cells, u.before.slam_able_cells);
+  EXPECT_EQ(blind.Evaluate(r.candidates).slam_able_cells, r.before.slam_able_cells);
 }
 
 }  // namespace

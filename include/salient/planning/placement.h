@@ -6,8 +6,8 @@
 //
 // Objective (lexicographic): the number of SLAM-able cells of the operating
 // area (ObservabilityField::SlamAble, with the placed cylinders as surveyed
-// landmarks, so they also count in the run test near the run's path; the
-// fraction quantised to a cell) first, then
+// landmarks, so they also count in the run test near the run's path, unless
+// surveyed_cylinders is false; the fraction quantised to a cell) first, then
 // Σ_cells log det(I + D J D) (information gain, nats). The evaluation domain is
 // the field's operating area as computed (cells a placed cylinder makes
 // undrivable still count).
@@ -55,6 +55,11 @@ struct PlacementOptions {
   bool spacing_from_plan_corners = false;
   // Prior σ of a placed cylinder's landmark (metres): P_l = σ² I.
   double prior_sigma_m = 0.02;
+  // The placed cylinders are surveyed landmarks (the SLAM knows their planned
+  // centres), so near the run's path they count in the field's run test.
+  // False: unknown landmarks, which cannot help where the run was blind on
+  // its first pass; they count in the prediction only.
+  bool surveyed_cylinders = true;
   // Visibility sweep from each candidate (rays).
   int candidate_visibility_rays = 720;
   // Local search: rounds over the chosen set, and how many alternatives are
