@@ -70,6 +70,38 @@ Box2 PlanExtent(const FloorPlan& plan) {
   return box;
 }
 
+// Walks the polyline of `n` samples (position(i)) in steps of at most
+// `step_m`, calling visit(point, i, f) at point = lerp(position(i),
+// position(i + 1), f) for f in [0, 1) (the end point belongs to the next
+// leg) and visit(position(n − 1), n − 1, 0) last.
+template <typename Position, typename Visit>
+void WalkPath(size_t n, const Position& position, double step_m, const Visit& visit) {
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const Vec2 p0 = position(i), p1 = position(i + 1);
+    const int steps = std::max(1, static_cast<int>(std::ceil((p1 - p0).norm() / step_m)));
+    for (int s = 0; s < steps; ++s) {
+      const double f = static_cast<double>(s) / steps;
+      visit(Vec2(p0 + f * (p1 - p0)), i, f);
+    }
+  }
+  if (n > 0) visit(position(n - 1), n - 1, 0.0);
+}
+
+// Calls fn(row, col) for the cell containing p and, when radius_m > 0, every
+// cell whose centre lies within radius_m of p (nothing when p is outside).
+template <typename Fn>
+void ForEachCellNear(const FieldGrid& grid, const Vec2& p, double radius_m, const Fn& fn) {
+  int r, c;
+  if (!grid.CellOf(p, &r, &c)) return;
+  const int reach = static_cast<int>(std::ceil(std::max(0.0, radius_m) / grid.resolution_m));
+  for (int rr = std::max(0, r - reach); rr <= std::min(grid.rows - 1, r + reach); ++rr) {
+    for (int cc = std::max(0, c - reach); cc <= std::min(grid.cols - 1, c + reach); ++cc) {
+      if (reach > 0 && (grid.CellCenter(rr, cc) - p).norm() > radius_m) continue;
+      fn(rr, cc);
+    }
+  }
+}
+
 }  // namespace
 
 Vec2 FieldGrid::CellCenter(int row, int col) const {
@@ -310,36 +342,24 @@ void ObservabilityField::RasterizeRun(const std::vector<RunPoseSample>& run) {
   has_run_ = !run.empty();
   if (run.empty()) return;
   if (!(options_.run_radius_m >= 0.0)) throw InputError("observability: expected run_radius >= 0");
-  // Per cell the largest-det covariance of the path within run_radius_m.
+  // Per cell the largest-det covariance of the path within run_radius_m,
+  // walked in steps of resolution/2 with the covariance interpolated.
   std::vector<double> best_det(n, -1.0);
   std::vector<Mat3> best(n, Mat3::Zero());
-  const double res = grid_.resolution_m;
-  const double radius = options_.run_radius_m;
-  const int reach = static_cast<int>(std::ceil(radius / res));
-  auto visit = [&](const Vec2& p, const Mat3& P) {
-    const double det = P.determinant();
-    if (!std::isfinite(det) || !(det > 0.0)) return;
-    int r, c;
-    if (!grid_.CellOf(p, &r, &c)) return;
-    for (int rr = std::max(0, r - reach); rr <= std::min(grid_.rows - 1, r + reach); ++rr) {
-      for (int cc = std::max(0, c - reach); cc <= std::min(grid_.cols - 1, c + reach); ++cc) {
-        const int idx = grid_.Index(rr, cc);
-        if (!area_[idx] || (grid_.CellCenter(rr, cc) - p).norm() > radius) continue;
-        if (det > best_det[idx]) best_det[idx] = det, best[idx] = P;
-      }
-    }
-  };
-  // Walked in steps of resolution/2, the covariance interpolated linearly.
-  for (size_t i = 0; i + 1 < run.size(); ++i) {
-    const Vec2 p0 = run[i].pose.translation(), p1 = run[i + 1].pose.translation();
-    const int steps = std::max(1, static_cast<int>(std::ceil((p1 - p0).norm() / (0.5 * res))));
-    for (int s = 0; s < steps; ++s) {
-      const double f = static_cast<double>(s) / steps;
-      visit(p0 + f * (p1 - p0),
-            run[i].covariance + f * (run[i + 1].covariance - run[i].covariance));
-    }
-  }
-  visit(run.back().pose.translation(), run.back().covariance);
+  WalkPath(
+      run.size(), [&](size_t i) { return run[i].pose.translation(); }, 0.5 * grid_.resolution_m,
+      [&](const Vec2& p, size_t i, double f) {
+        const Mat3 P =
+            i + 1 < run.size()
+                ? Mat3(run[i].covariance + f * (run[i + 1].covariance - run[i].covariance))
+                : run[i].covariance;
+        const double det = P.determinant();
+        if (!std::isfinite(det) || !(det > 0.0)) return;
+        ForEachCellNear(grid_, p, options_.run_radius_m, [&](int r, int c) {
+          const int idx = grid_.Index(r, c);
+          if (area_[idx] && det > best_det[idx]) best_det[idx] = det, best[idx] = P;
+        });
+      });
   for (int i = 0; i < n; ++i) {
     if (best_det[i] <= 0.0) continue;
     const Mat3 S = 0.5 * (best[i] + best[i].transpose());
@@ -551,38 +571,20 @@ cv::Mat RasterizeTrajectoryValues(const FieldGrid& grid,
   cv::Mat sum(grid.rows, grid.cols, CV_64F, cv::Scalar(0.0));
   cv::Mat count(grid.rows, grid.cols, CV_32S, cv::Scalar(0));
   cv::Mat maxv(grid.rows, grid.cols, CV_64F, cv::Scalar(-std::numeric_limits<double>::infinity()));
-  const double res = grid.resolution_m;
-  const int splat = static_cast<int>(std::ceil(std::max(0.0, options.splat_radius_m) / res));
-  auto visit = [&](const Vec2& p, double v) {
-    if (!std::isfinite(v)) return;
-    int r, c;
-    if (!grid.CellOf(p, &r, &c)) return;
-    for (int dr = -splat; dr <= splat; ++dr) {
-      for (int dc = -splat; dc <= splat; ++dc) {
-        const int rr = r + dr, cc = c + dc;
-        if (rr < 0 || cc < 0 || rr >= grid.rows || cc >= grid.cols) continue;
-        if (splat > 0 && (grid.CellCenter(rr, cc) - p).norm() > options.splat_radius_m) continue;
-        sum.at<double>(rr, cc) += v;
-        ++count.at<int>(rr, cc);
-        maxv.at<double>(rr, cc) = std::max(maxv.at<double>(rr, cc), v);
-      }
-    }
-  };
-  for (size_t i = 0; i < samples.size(); ++i) {
-    const Vec2 p0 = samples[i].first.translation();
-    const double v0 = samples[i].second;
-    if (i + 1 == samples.size()) {
-      visit(p0, v0);
-      break;
-    }
-    const Vec2 p1 = samples[i + 1].first.translation();
-    const double v1 = samples[i + 1].second;
-    const int steps = std::max(1, static_cast<int>(std::ceil((p1 - p0).norm() / (0.5 * res))));
-    for (int s = 0; s < steps; ++s) {  // the end point belongs to the next leg
-      const double f = static_cast<double>(s) / steps;
-      visit(p0 + f * (p1 - p0), v0 + f * (v1 - v0));
-    }
-  }
+  WalkPath(
+      samples.size(), [&](size_t i) { return samples[i].first.translation(); },
+      0.5 * grid.resolution_m,
+      [&](const Vec2& p, size_t i, double f) {
+        const double v = i + 1 < samples.size()
+                             ? samples[i].second + f * (samples[i + 1].second - samples[i].second)
+                             : samples[i].second;
+        if (!std::isfinite(v)) return;
+        ForEachCellNear(grid, p, options.splat_radius_m, [&](int r, int c) {
+          sum.at<double>(r, c) += v;
+          ++count.at<int>(r, c);
+          maxv.at<double>(r, c) = std::max(maxv.at<double>(r, c), v);
+        });
+      });
   cv::Mat out(grid.rows, grid.cols, CV_32F, cv::Scalar(kNaN));
   for (int r = 0; r < grid.rows; ++r) {
     for (int c = 0; c < grid.cols; ++c) {

@@ -19,9 +19,19 @@
 namespace salient {
 namespace {
 
-constexpr const char* kTimeseriesHeader =
-    "t,x,y,theta,det_Pvv,sigma_x,sigma_y,sigma_theta,nees,num_landmarks,num_updates,mean_nis,"
-    "cov_xy,cov_xtheta,cov_ytheta";
+// The columns of timeseries.csv, in order; its header line joins them.
+constexpr const char* kTimeseriesColumns[] = {
+    "t",           "x",        "y",           "theta",      "det_Pvv",
+    "sigma_x",     "sigma_y",  "sigma_theta", "nees",       "num_landmarks",
+    "num_updates", "mean_nis", "cov_xy",      "cov_xtheta", "cov_ytheta"};
+constexpr int kNumTimeseriesColumns = 15;
+static_assert(sizeof(kTimeseriesColumns) / sizeof(kTimeseriesColumns[0]) == kNumTimeseriesColumns);
+
+std::string TimeseriesHeader() {
+  std::string h;
+  for (const char* c : kTimeseriesColumns) h += (h.empty() ? "" : ",") + std::string(c);
+  return h;
+}
 
 // Returns +1 when p is left of the directed line a→b (or on it), −1 when right.
 int SideOfLine(const Vec2& a, const Vec2& b, const Vec2& p) {
@@ -538,16 +548,12 @@ std::vector<SlamStep> ParseSlamTimeseries(const std::string& text, const std::st
   std::istringstream in(text);
   std::string line;
   int line_no = 1;
-  if (!std::getline(in, line) || line != kTimeseriesHeader) {
-    throw InputError(name, 1, "header",
-                     "expected the header line \"" + std::string(kTimeseriesHeader) +
-                         "\" (timeseries.csv of salient slam)");
+  const std::string header = TimeseriesHeader();
+  if (!std::getline(in, line) || line != header) {
+    throw InputError(
+        name, 1, "header",
+        "expected the header line \"" + header + "\" (timeseries.csv of salient slam)");
   }
-  static const char* const kColumns[] = {
-      "t",           "x",        "y",           "theta",      "det_Pvv",
-      "sigma_x",     "sigma_y",  "sigma_theta", "nees",       "num_landmarks",
-      "num_updates", "mean_nis", "cov_xy",      "cov_xtheta", "cov_ytheta"};
-  constexpr int kNumColumns = 15;
   std::vector<SlamStep> steps;
   while (std::getline(in, line)) {
     ++line_no;
@@ -556,10 +562,10 @@ std::vector<SlamStep> ParseSlamTimeseries(const std::string& text, const std::st
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    if (static_cast<int>(cells.size()) != kNumColumns) {
+    if (line.back() == ',') cells.emplace_back();
+    if (static_cast<int>(cells.size()) != kNumTimeseriesColumns) {
       throw InputError(name, line_no, "",
-                       "expected " + std::to_string(kNumColumns) +
+                       "expected " + std::to_string(kNumTimeseriesColumns) +
                            " comma-separated values, found " + std::to_string(cells.size()));
     }
     auto number = [&](int c, bool optional) -> std::optional<double> {
@@ -569,7 +575,7 @@ std::vector<SlamStep> ParseSlamTimeseries(const std::string& text, const std::st
       const char* e = b + cells[c].size();
       const auto res = std::from_chars(b, e, v);
       if (res.ec != std::errc() || res.ptr != e || !std::isfinite(v)) {
-        throw InputError(name, line_no, kColumns[c],
+        throw InputError(name, line_no, kTimeseriesColumns[c],
                          "expected a finite number, found \"" + cells[c] + "\"");
       }
       return v;
@@ -609,7 +615,7 @@ void WriteSlamOutputs(const std::string& dir, const SlamResult& r,
   WriteLandmarkMap(dir + "/landmarks.json", dir + "/landmarks.csv", r.map);
   WriteStreamAtomic(dir + "/timeseries.csv", [&](std::ostream& os) {
     os.precision(10);
-    os << kTimeseriesHeader << '\n';
+    os << TimeseriesHeader() << '\n';
     for (const SlamStep& s : r.steps) {
       os << s.t << ',' << s.pose.x << ',' << s.pose.y << ',' << s.pose.theta << ',' << s.det_Pvv
          << ',' << std::sqrt(std::max(0.0, s.Pvv(0, 0))) << ','
